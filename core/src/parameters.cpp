@@ -3,8 +3,11 @@
 #include <cmath>
 #include <sstream>
 
+#include <QByteArray>
 #include <QJsonArray>
+#include <QJsonDocument>
 #include <QJsonObject>
+#include <QJsonParseError>
 #include <QJsonValue>
 
 namespace docksight::core {
@@ -249,6 +252,14 @@ QJsonObject parametersToJson(const ParameterSet& values) {
     else json.insert(key, QString::fromStdString(std::get<std::string>(value)));
   }
   return json;
+}
+
+Result<ParameterSchema> schemaFromMetadataJson(const std::string& metadata_json) {
+  QJsonParseError error;
+  const QJsonDocument document = QJsonDocument::fromJson(QByteArray::fromStdString(metadata_json), &error);
+  if (error.error != QJsonParseError::NoError || !document.isObject())
+    return Status::error("plugin metadata is not a JSON object: " + error.errorString().toStdString());
+  return schemaFromJson(document.object().value("parameters"));
 }
 
 }  // namespace docksight::core

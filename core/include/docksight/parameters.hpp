@@ -73,5 +73,8 @@ Result<ParameterSchema> schemaFromJson(const QJsonValue& json);
 Result<ParameterSet> parametersFromJson(const ParameterSchema& schema, const QJsonObject& json,
                                         const std::string& context);
 QJsonObject parametersToJson(const ParameterSet& values);
+// The schema of a plugin's whole metadata document ({"id": ..., "parameters": [...]}), the file
+// Qt embeds in the plugin, so that the plugin's C++ reads the same declaration the host does.
+Result<ParameterSchema> schemaFromMetadataJson(const std::string& metadata_json);
 
 }  // namespace docksight::core

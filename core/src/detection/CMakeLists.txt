@@ -5,7 +5,6 @@ target_sources(docksight_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/component_labeller.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/detections_csv.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/fusion.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/metadata_schema.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mono_image.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/percentile.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/search_windows.cpp

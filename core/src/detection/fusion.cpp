@@ -5,36 +5,15 @@
 
 namespace docksight::core {
 
-ParameterSchema fusionSchema() {
-  ParameterSchema schema;
-  ParameterSpec separation;
-  separation.name = "separation_px";
-  separation.type = ParameterType::Double;
-  separation.default_value = FusionParameters{}.separation_px;
-  separation.min = 0.0;
-  separation.max = 500.0;
-  separation.unit = "px";
-  separation.help = "Candidates whose centroids are closer than this are one LED (rim and centre hits merge)";
-  schema.push_back(separation);
-
-  ParameterSpec certainty;
-  certainty.name = "min_certainty";
-  certainty.type = ParameterType::Double;
-  certainty.default_value = FusionParameters{}.min_certainty;
-  certainty.min = 0.0;
-  certainty.max = 1.0;
-  certainty.help = "Candidates less certain than this are dropped before merging";
-  schema.push_back(certainty);
-  return schema;
-}
-
-Result<FusionParameters> fusionParametersFrom(const ParameterSet& values, const FusionParameters& base) {
-  auto checked = validate(fusionSchema(), values);
-  if (!checked) return Status::error("fusion parameters: " + checked.error());
-  FusionParameters parameters = base;
-  parameters.separation_px = checked->getDouble("separation_px", base.separation_px);
-  parameters.min_certainty = checked->getDouble("min_certainty", base.min_certainty);
-  return parameters;
+const ParameterBinder<FusionParameters>& fusionParameterBinder() {
+  using Declare = ParameterDeclarations<FusionParameters>;
+  static const ParameterBinder<FusionParameters> binder({
+      Declare::real("separation_px", &FusionParameters::separation_px, 6.0, 0.0, 500.0, "px",
+                    "Candidates whose centroids are closer than this are one LED (rim and centre hits merge)"),
+      Declare::real("min_certainty", &FusionParameters::min_certainty, 0.0, 0.0, 1.0, "",
+                    "Candidates less certain than this are dropped before merging"),
+  });
+  return binder;
 }
 
 std::vector<Detection> fuseDetections(std::vector<Detection> candidates, const FusionParameters& parameters) {

@@ -7,27 +7,13 @@
 
 namespace docksight::core {
 
-std::vector<std::string> channelChoiceNames() {
-  return {"luminance", "blue", "green", "red", "brightest"};
-}
-
-std::string toString(ChannelChoice choice) {
-  switch (choice) {
-    case ChannelChoice::Luminance: return "luminance";
-    case ChannelChoice::Blue: return "blue";
-    case ChannelChoice::Green: return "green";
-    case ChannelChoice::Red: return "red";
-    case ChannelChoice::Brightest: return "brightest";
-  }
-  return "luminance";
-}
-
-std::optional<ChannelChoice> channelChoiceFromString(const std::string& text) {
-  for (auto choice : {ChannelChoice::Luminance, ChannelChoice::Blue, ChannelChoice::Green,
-                      ChannelChoice::Red, ChannelChoice::Brightest}) {
-    if (toString(choice) == text) return choice;
-  }
-  return std::nullopt;
+const std::vector<std::pair<std::string, ChannelChoice>>& channelChoices() {
+  static const std::vector<std::pair<std::string, ChannelChoice>> choices{{"luminance", ChannelChoice::Luminance},
+                                                                          {"blue", ChannelChoice::Blue},
+                                                                          {"green", ChannelChoice::Green},
+                                                                          {"red", ChannelChoice::Red},
+                                                                          {"brightest", ChannelChoice::Brightest}};
+  return choices;
 }
 
 std::string detectorInputProblem(const DetectorInput& input) {

@@ -6,60 +6,42 @@
 #include <opencv2/imgproc.hpp>
 
 #include "docksight/detection/certainty.hpp"
-#include "docksight/detection/metadata_schema.hpp"
-#include "gradient_metadata.hpp"
+#include "plugin_metadata.hpp"
 
 namespace docksight::plugins::gradient {
 
 using core::Result;
 using core::Status;
 
-const core::ParameterSchema& gradientSchema() {
-  static const core::ParameterSchema schema = [] {
-    auto parsed = core::schemaFromMetadataJson(kGradientMetadataJson);
-    return parsed ? parsed.value() : core::ParameterSchema{};
-  }();
-  return schema;
+const core::ParameterBinder<GradientParameters>& gradientParameterBinder() {
+  using P = GradientParameters;
+  static const core::ParameterBinder<P> binder(
+      core::schemaFromMetadataJson(kMetadataJson),
+      {{"percentile", &P::percentile},
+       {"min_gradient_fraction", &P::min_gradient_fraction},
+       {"sobel_kernel_px", &P::sobel_kernel_px},
+       {"gradient_scale", &P::gradient_scale},
+       {"blur_px", &P::blur_px},
+       {"erode_px", &P::erode_px},
+       {"dilate_px", &P::dilate_px},
+       {"min_area_px", &P::min_area_px},
+       {"max_area_fraction", &P::max_area_fraction},
+       {"weight", &P::weight},
+       {"channel", core::ParameterField<P>::choice(&P::channel, core::channelChoices())},
+       {"full_scan_interval_frames", &P::full_scan_interval_frames}});
+  return binder;
 }
 
-Result<GradientParameters> gradientParametersFrom(const core::ParameterSet& values,
-                                                  const GradientParameters& base) {
-  if (gradientSchema().empty()) return Status::error("gradient detector: its metadata schema does not parse");
-  auto checked = core::validate(gradientSchema(), values);
-  if (!checked) return Status::error("gradient detector: " + checked.error());
-  const core::ParameterSet& v = checked.value();
-  GradientParameters p = base;
-  p.percentile = v.getDouble("percentile", p.percentile);
-  p.min_gradient_fraction = v.getDouble("min_gradient_fraction", p.min_gradient_fraction);
-  p.sobel_kernel_px = static_cast<int>(v.getInt("sobel_kernel_px", p.sobel_kernel_px));
-  p.gradient_scale = v.getDouble("gradient_scale", p.gradient_scale);
-  p.blur_px = static_cast<int>(v.getInt("blur_px", p.blur_px));
-  p.erode_px = static_cast<int>(v.getInt("erode_px", p.erode_px));
-  p.dilate_px = static_cast<int>(v.getInt("dilate_px", p.dilate_px));
-  p.min_area_px = static_cast<int>(v.getInt("min_area_px", p.min_area_px));
-  p.max_area_fraction = v.getDouble("max_area_fraction", p.max_area_fraction);
-  p.weight = v.getDouble("weight", p.weight);
-  const std::string channel = v.getString("channel", core::toString(p.channel));
-  const auto choice = core::channelChoiceFromString(channel);
-  if (!choice) return Status::error("gradient detector: unknown channel '" + channel + "'");
-  p.channel = *choice;
-  p.full_scan_interval_frames =
-      static_cast<int>(v.getInt("full_scan_interval_frames", p.full_scan_interval_frames));
-  if (p.sobel_kernel_px % 2 == 0) {
-    return Status::error("gradient detector: sobel_kernel_px must be 3, 5 or 7, not " +
-                         std::to_string(p.sobel_kernel_px));
-  }
-  return p;
-}
-
-GradientDetector::GradientDetector() {
-  auto initial = gradientParametersFrom(core::defaults(gradientSchema()), GradientParameters{});
-  if (initial) parameters_ = initial.value();
-}
+GradientDetector::GradientDetector() : parameters_(gradientParameterBinder().defaults()) {}
 
 Status GradientDetector::setParameters(const core::ParameterSet& parameters) {
-  auto next = gradientParametersFrom(parameters, parameters_);
-  if (!next) return next.status();
+  auto next = gradientParameterBinder().apply(parameters, parameters_);
+  if (!next) return Status::error(std::string(kPluginId) + " detector: " + next.error());
+  // The range is the schema's; that the Sobel kernel has a centre is not a range.
+  if (next->sobel_kernel_px % 2 == 0) {
+    return Status::error(std::string(kPluginId) + " detector: sobel_kernel_px must be 3, 5 or 7, not " +
+                         std::to_string(next->sobel_kernel_px));
+  }
   parameters_ = next.value();
   return Status::ok();
 }
@@ -73,7 +55,7 @@ double GradientDetector::effectiveScale(double full_scale) const {
 Result<std::vector<core::Detection>> GradientDetector::detect(const core::DetectorInput& input) {
   last_pixels_.clear();
   if (const std::string problem = core::detectorInputProblem(input); !problem.empty()) {
-    return Status::error("gradient detector: " + problem);
+    return Status::error(std::string(kPluginId) + " detector: " + problem);
   }
   const core::Frame& frame = *input.frame;
   const cv::Mat mono = core::monoImage(frame.image, parameters_.channel, mono_buffer_);
@@ -126,7 +108,7 @@ Result<std::vector<core::Detection>> GradientDetector::detect(const core::Detect
   for (core::BlobMeasurement& blob : measurements_) {
     if (!last_scan_full_ && !core::insideAny(input.regions_of_interest, blob.centroid_px)) continue;
     const double certainty = core::gradientCertainty(blob.mean_level, kMaxGradient, parameters_.weight);
-    detections.push_back(core::detectionFromBlob(blob, full_scale, certainty, kDetectorId));
+    detections.push_back(core::detectionFromBlob(blob, full_scale, certainty, kPluginId));
     if (keep_pixels_) last_pixels_.push_back(std::move(blob.pixels));
   }
   return detections;

@@ -13,32 +13,32 @@
 #include "docksight/detection/percentile.hpp"
 #include "docksight/detection/search_windows.hpp"
 #include "docksight/interfaces/led_detector.hpp"
+#include "docksight/parameter_binding.hpp"
 #include "gradient_image.hpp"
 
 namespace docksight::plugins::gradient {
 
-inline constexpr const char* kDetectorId = "gradient";
 // The gradient image is 8-bit: its largest value.
 inline constexpr double kMaxGradient = 255.0;
 
+// Each member is a parameter of metadata.json (name, default, range, unit and help are there).
 struct GradientParameters final {
-  double percentile = 99.0;
-  double min_gradient_fraction = 0.1;
-  int sobel_kernel_px = 5;
-  double gradient_scale = 0.125;
-  int blur_px = 3;
-  int erode_px = 3;
-  int dilate_px = 3;
-  int min_area_px = 1;
-  double max_area_fraction = 0.25;
-  double weight = 1.0;
+  double percentile{};
+  double min_gradient_fraction{};
+  int sobel_kernel_px{};
+  double gradient_scale{};
+  int blur_px{};
+  int erode_px{};
+  int dilate_px{};
+  int min_area_px{};
+  double max_area_fraction{};
+  double weight{};
   core::ChannelChoice channel = core::ChannelChoice::Luminance;
-  int full_scan_interval_frames = 10;
+  int full_scan_interval_frames{};
 };
 
-const core::ParameterSchema& gradientSchema();
-core::Result<GradientParameters> gradientParametersFrom(const core::ParameterSet& values,
-                                                        const GradientParameters& base);
+// The schema of metadata.json (compiled in), each name bound to its member.
+const core::ParameterBinder<GradientParameters>& gradientParameterBinder();
 
 class GradientDetector final : public core::LedDetector {
  public:

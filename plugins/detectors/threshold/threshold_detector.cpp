@@ -3,58 +3,39 @@
 #include <algorithm>
 #include <cmath>
 
-#include "docksight/detection/metadata_schema.hpp"
-#include "threshold_metadata.hpp"
+#include "plugin_metadata.hpp"
 
 namespace docksight::plugins::threshold {
 
 using core::Result;
 using core::Status;
 
-const core::ParameterSchema& thresholdSchema() {
-  static const core::ParameterSchema schema = [] {
-    auto parsed = core::schemaFromMetadataJson(kThresholdMetadataJson);
-    return parsed ? parsed.value() : core::ParameterSchema{};
-  }();
-  return schema;
+const core::ParameterBinder<ThresholdParameters>& thresholdParameterBinder() {
+  using P = ThresholdParameters;
+  using Rules = core::ThresholdCertaintyRules;
+  static const core::ParameterBinder<P> binder(
+      core::schemaFromMetadataJson(kMetadataJson),
+      {{"percentile", &P::percentile},
+       {"min_level_fraction", &P::min_level_fraction},
+       {"erode_px", &P::erode_px},
+       {"dilate_px", &P::dilate_px},
+       {"min_area_px", &P::min_area_px},
+       {"max_area_fraction", &P::max_area_fraction},
+       {"bright_fraction", {&P::certainty, &Rules::bright_fraction}},
+       {"bright_min_area_px", {&P::certainty, &Rules::bright_min_area_px}},
+       {"medium_fraction", {&P::certainty, &Rules::medium_fraction}},
+       {"medium_min_area_px", {&P::certainty, &Rules::medium_min_area_px}},
+       {"full_area_px", {&P::certainty, &Rules::full_area_px}},
+       {"channel", core::ParameterField<P>::choice(&P::channel, core::channelChoices())},
+       {"full_scan_interval_frames", &P::full_scan_interval_frames}});
+  return binder;
 }
 
-Result<ThresholdParameters> thresholdParametersFrom(const core::ParameterSet& values,
-                                                    const ThresholdParameters& base) {
-  if (thresholdSchema().empty()) return Status::error("threshold detector: its metadata schema does not parse");
-  auto checked = core::validate(thresholdSchema(), values);
-  if (!checked) return Status::error("threshold detector: " + checked.error());
-  const core::ParameterSet& v = checked.value();
-  ThresholdParameters p = base;
-  p.percentile = v.getDouble("percentile", p.percentile);
-  p.min_level_fraction = v.getDouble("min_level_fraction", p.min_level_fraction);
-  p.erode_px = static_cast<int>(v.getInt("erode_px", p.erode_px));
-  p.dilate_px = static_cast<int>(v.getInt("dilate_px", p.dilate_px));
-  p.min_area_px = static_cast<int>(v.getInt("min_area_px", p.min_area_px));
-  p.max_area_fraction = v.getDouble("max_area_fraction", p.max_area_fraction);
-  p.certainty.bright_fraction = v.getDouble("bright_fraction", p.certainty.bright_fraction);
-  p.certainty.bright_min_area_px = v.getDouble("bright_min_area_px", p.certainty.bright_min_area_px);
-  p.certainty.medium_fraction = v.getDouble("medium_fraction", p.certainty.medium_fraction);
-  p.certainty.medium_min_area_px = v.getDouble("medium_min_area_px", p.certainty.medium_min_area_px);
-  p.certainty.full_area_px = v.getDouble("full_area_px", p.certainty.full_area_px);
-  const std::string channel = v.getString("channel", core::toString(p.channel));
-  const auto choice = core::channelChoiceFromString(channel);
-  if (!choice) return Status::error("threshold detector: unknown channel '" + channel + "'");
-  p.channel = *choice;
-  p.full_scan_interval_frames =
-      static_cast<int>(v.getInt("full_scan_interval_frames", p.full_scan_interval_frames));
-  return p;
-}
-
-ThresholdDetector::ThresholdDetector() {
-  // Start from the schema's defaults so that the metadata file is the one source of truth.
-  auto initial = thresholdParametersFrom(core::defaults(thresholdSchema()), ThresholdParameters{});
-  if (initial) parameters_ = initial.value();
-}
+ThresholdDetector::ThresholdDetector() : parameters_(thresholdParameterBinder().defaults()) {}
 
 Status ThresholdDetector::setParameters(const core::ParameterSet& parameters) {
-  auto next = thresholdParametersFrom(parameters, parameters_);
-  if (!next) return next.status();
+  auto next = thresholdParameterBinder().apply(parameters, parameters_);
+  if (!next) return Status::error(std::string(kPluginId) + " detector: " + next.error());
   parameters_ = next.value();
   return Status::ok();
 }
@@ -62,7 +43,7 @@ Status ThresholdDetector::setParameters(const core::ParameterSet& parameters) {
 Result<std::vector<core::Detection>> ThresholdDetector::detect(const core::DetectorInput& input) {
   last_pixels_.clear();
   if (const std::string problem = core::detectorInputProblem(input); !problem.empty()) {
-    return Status::error("threshold detector: " + problem);
+    return Status::error(std::string(kPluginId) + " detector: " + problem);
   }
   const core::Frame& frame = *input.frame;
   const cv::Mat mono = core::monoImage(frame.image, parameters_.channel, mono_buffer_);
@@ -115,7 +96,7 @@ Result<std::vector<core::Detection>> ThresholdDetector::detect(const core::Detec
     if (!last_scan_full_ && !core::insideAny(input.regions_of_interest, blob.centroid_px)) continue;
     const double certainty = core::thresholdCertainty(blob.mean_intensity, blob.area_px, full_scale,
                                                       parameters_.certainty);
-    detections.push_back(core::detectionFromBlob(blob, full_scale, certainty, kDetectorId));
+    detections.push_back(core::detectionFromBlob(blob, full_scale, certainty, kPluginId));
     if (keep_pixels_) last_pixels_.push_back(std::move(blob.pixels));
   }
   return detections;

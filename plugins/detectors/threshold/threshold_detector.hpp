@@ -14,28 +14,25 @@
 #include "docksight/detection/percentile.hpp"
 #include "docksight/detection/search_windows.hpp"
 #include "docksight/interfaces/led_detector.hpp"
+#include "docksight/parameter_binding.hpp"
 
 namespace docksight::plugins::threshold {
 
-inline constexpr const char* kDetectorId = "threshold";
-
+// Each member is a parameter of metadata.json (name, default, range, unit and help are there).
 struct ThresholdParameters final {
-  double percentile = 99.9;
-  double min_level_fraction = 0.0;
-  int erode_px = 3;
-  int dilate_px = 3;
-  int min_area_px = 1;
-  double max_area_fraction = 0.25;
+  double percentile{};
+  double min_level_fraction{};
+  int erode_px{};
+  int dilate_px{};
+  int min_area_px{};
+  double max_area_fraction{};
   core::ThresholdCertaintyRules certainty;
   core::ChannelChoice channel = core::ChannelChoice::Luminance;
-  int full_scan_interval_frames = 10;
+  int full_scan_interval_frames{};
 };
 
-// The schema from this plugin's metadata.json (compiled in).
-const core::ParameterSchema& thresholdSchema();
-// Values by name checked against the schema; names absent keep `base`'s values.
-core::Result<ThresholdParameters> thresholdParametersFrom(const core::ParameterSet& values,
-                                                          const ThresholdParameters& base);
+// The schema of metadata.json (compiled in), each name bound to its member.
+const core::ParameterBinder<ThresholdParameters>& thresholdParameterBinder();
 
 class ThresholdDetector final : public core::LedDetector {
  public:

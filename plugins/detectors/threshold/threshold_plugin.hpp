@@ -1,18 +1,14 @@
 #pragma once
 // The Qt plugin object: a factory of threshold detectors, one per camera.
-#include <QObject>
-
-#include "docksight/interfaces/led_detector.hpp"
+#include "docksight/interfaces/plugin_factory.hpp"
+#include "threshold_detector.hpp"
 
 namespace docksight::plugins::threshold {
 
-class ThresholdDetectorPlugin final : public QObject, public core::LedDetectorFactory {
+class ThresholdDetectorPlugin final : public core::DetectorFactoryOf<ThresholdDetector> {
   Q_OBJECT
   Q_PLUGIN_METADATA(IID DOCKSIGHT_LED_DETECTOR_IID FILE "metadata.json")
   Q_INTERFACES(docksight::core::LedDetectorFactory)
-
- public:
-  std::unique_ptr<core::LedDetector> createDetector(const core::PluginContext& context) override;
 };
 
 }  // namespace docksight::plugins::threshold

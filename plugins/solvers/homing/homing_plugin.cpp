@@ -2,22 +2,29 @@
 
 #include "docksight/pose/homing.hpp"
 #include "docksight/pose/pose_observations.hpp"
+#include "plugin_metadata.hpp"
 
 namespace docksight::plugins::homing {
 
+const core::ParameterBinder<HomingOptions>& homingParameterBinder() {
+  static const core::ParameterBinder<HomingOptions> binder(core::schemaFromMetadataJson(kMetadataJson),
+                                                           {{"homing_led", &HomingOptions::homing_led_id}});
+  return binder;
+}
+
+HomingSolver::HomingSolver() : options_(homingParameterBinder().defaults()) {}
+
 core::Status HomingSolver::setParameters(const core::ParameterSet& parameters) {
-  homing_led_ = parameters.getString("homing_led", homing_led_);
+  auto next = homingParameterBinder().apply(parameters, options_);
+  if (!next) return core::Status::error(std::string(kPluginId) + ": " + next.error());
+  options_ = next.value();
   return core::Status::ok();
 }
 
 core::Result<core::PoseSolution> HomingSolver::solve(const core::SolverInput& input) {
   auto obs = core::preparePoseObservations(input);
   if (!obs) return obs.status();
-  return core::solveHoming(*input.camera, *input.uuv, obs.value(), homing_led_, "homing");
-}
-
-std::unique_ptr<core::PoseSolver> HomingSolverFactory::createSolver(const core::PluginContext&) {
-  return std::make_unique<HomingSolver>();
+  return core::solveHoming(*input.camera, *input.uuv, obs.value(), options_.homing_led_id, kPluginId);
 }
 
 }  // namespace docksight::plugins::homing

@@ -1,27 +1,34 @@
 #pragma once
 // The "homing" solver: only the bearing and elevation of one LED, whatever the LED count.
-#include <QObject>
+#include <string>
 
-#include "docksight/interfaces/pose_solver.hpp"
+#include "docksight/interfaces/plugin_factory.hpp"
+#include "docksight/parameter_binding.hpp"
 
 namespace docksight::plugins::homing {
 
+// Each member is a parameter of metadata.json.
+struct HomingOptions final {
+  std::string homing_led_id;  // empty: the UUV model's homing LED
+};
+
+const core::ParameterBinder<HomingOptions>& homingParameterBinder();
+
 class HomingSolver final : public core::PoseSolver {
  public:
+  HomingSolver();
+
   core::Status setParameters(const core::ParameterSet& parameters) override;
   core::Result<core::PoseSolution> solve(const core::SolverInput& input) override;
 
  private:
-  std::string homing_led_ = "nose";
+  HomingOptions options_;
 };
 
-class HomingSolverFactory final : public QObject, public core::PoseSolverFactory {
+class HomingSolverFactory final : public core::SolverFactoryOf<HomingSolver> {
   Q_OBJECT
   Q_PLUGIN_METADATA(IID DOCKSIGHT_POSE_SOLVER_IID FILE "metadata.json")
   Q_INTERFACES(docksight::core::PoseSolverFactory)
-
- public:
-  std::unique_ptr<core::PoseSolver> createSolver(const core::PluginContext& context) override;
 };
 
 }  // namespace docksight::plugins::homing

@@ -9,16 +9,15 @@
 #include "docksight/pose/pose_refinement.hpp"
 #include "docksight/pose/solution_checks.hpp"
 #include "docksight/pose/watt_lsq_pose.hpp"
+#include "plugin_metadata.hpp"
 
 namespace docksight::plugins::opencv_pnp {
 
 namespace {
 
-constexpr const char* kId = "opencv-pnp";
-
 core::PoseSolution invalid(const std::string& why, int n_leds) {
   core::PoseSolution s;
-  s.solver_id = kId;
+  s.solver_id = kPluginId;
   s.message = why;
   s.n_leds = n_leds;
   return s;
@@ -97,23 +96,28 @@ std::optional<core::Pose> runSolvePnP(const core::PoseObservations& obs, PnpMeth
 
 }  // namespace
 
-core::Status OpenCvPnpSolver::setParameters(const core::ParameterSet& p) {
-  const std::string method = p.getString("method", "");
-  PnpMethod m = method_;
-  if (method == "sqpnp") m = PnpMethod::Sqpnp;
-  else if (method == "epnp") m = PnpMethod::Epnp;
-  else if (method == "iterative") m = PnpMethod::Iterative;
-  else if (method == "ap3p") m = PnpMethod::Ap3p;
-  else if (method == "ippe") m = PnpMethod::Ippe;
-  else if (!method.empty()) return core::Status::error("opencv-pnp: unknown method '" + method + "'");
-  const double max_rms = p.getDouble("max_reprojection_rms_px", max_rms_px_);
-  const double ratio = p.getDouble("ambiguity_ratio", ambiguity_ratio_);
-  if (!(max_rms > 0.0) || !(ratio >= 1.0)) return core::Status::error("opencv-pnp: parameter out of range");
-  method_ = m;
-  refine_ = p.getBool("refine", refine_);
-  max_rms_px_ = max_rms;
-  ambiguity_ratio_ = ratio;
-  homing_led_ = p.getString("homing_led", homing_led_);
+const core::ParameterBinder<OpenCvPnpOptions>& openCvPnpParameterBinder() {
+  using O = OpenCvPnpOptions;
+  static const core::ParameterBinder<O> binder(
+      core::schemaFromMetadataJson(kMetadataJson),
+      {{"method", core::ParameterField<O>::choice(&O::method, {{"sqpnp", PnpMethod::Sqpnp},
+                                                               {"epnp", PnpMethod::Epnp},
+                                                               {"iterative", PnpMethod::Iterative},
+                                                               {"ap3p", PnpMethod::Ap3p},
+                                                               {"ippe", PnpMethod::Ippe}})},
+       {"refine", &O::refine},
+       {"max_reprojection_rms_px", &O::max_reprojection_rms_px},
+       {"ambiguity_ratio", &O::ambiguity_ratio},
+       {"homing_led", &O::homing_led_id}});
+  return binder;
+}
+
+OpenCvPnpSolver::OpenCvPnpSolver() : options_(openCvPnpParameterBinder().defaults()) {}
+
+core::Status OpenCvPnpSolver::setParameters(const core::ParameterSet& parameters) {
+  auto next = openCvPnpParameterBinder().apply(parameters, options_);
+  if (!next) return core::Status::error(std::string(kPluginId) + ": " + next.error());
+  options_ = next.value();
   return core::Status::ok();
 }
 
@@ -123,14 +127,14 @@ core::Result<core::PoseSolution> OpenCvPnpSolver::solve(const core::SolverInput&
   const core::PoseObservations& obs = prepared.value();
   const core::CameraModel& camera = *input.camera;
   const int n = static_cast<int>(obs.size());
-  if (obs.size() < 3) return core::solveHoming(camera, *input.uuv, obs, homing_led_, kId);
+  if (obs.size() < 3) return core::solveHoming(camera, *input.uuv, obs, options_.homing_led_id, kPluginId);
   if (const core::Status geometry = core::checkPoseGeometry(obs); !geometry) return invalid(geometry.message(), n);
   const std::optional<core::Pose> prior =
       input.prior && input.prior->isFinite() ? input.prior : std::optional<core::Pose>{};
 
   core::PoseSolution solution;
-  solution.solver_id = kId;
-  if (obs.size() == 3 || (method_ == PnpMethod::Ap3p && obs.size() > 4)) {
+  solution.solver_id = kPluginId;
+  if (obs.size() == 3 || (options_.method == PnpMethod::Ap3p && obs.size() > 4)) {
     std::vector<core::Pose> candidates;
     if (obs.size() == 3) {
       candidates = core::enumerateP3P({obs.normalised[0], obs.normalised[1], obs.normalised[2]},
@@ -142,19 +146,19 @@ core::Result<core::PoseSolution> OpenCvPnpSolver::solve(const core::SolverInput&
       const auto all = core::coldStartCandidates(obs, camera);
       if (!all.empty()) candidates.push_back(all.front());
     }
-    if (candidates.empty()) return invalid(std::string(kId) + ": no P3P solution with the LEDs in front of the camera", n);
-    const core::CandidateChoice choice = core::chooseCandidate(candidates, prior, ambiguity_ratio_);
+    if (candidates.empty()) return invalid(std::string(kPluginId) + ": no P3P solution with the LEDs in front of the camera", n);
+    const core::CandidateChoice choice = core::chooseCandidate(candidates, prior, options_.ambiguity_ratio);
     solution.pose = candidates[choice.index];
     solution.ambiguous = choice.ambiguous;
     solution.message = choice.note;
   } else {
     std::string why;
-    const auto pose = runSolvePnP(obs, method_, prior, why);
-    if (!pose) return invalid(std::string(kId) + ": " + why, n);
+    const auto pose = runSolvePnP(obs, options_.method, prior, why);
+    if (!pose) return invalid(std::string(kPluginId) + ": " + why, n);
     solution.pose = *pose;
   }
   core::MisfitModel model = core::MisfitModel::Paraxial;
-  if (refine_) {
+  if (options_.refine) {
     const core::RefinementResult refined = core::refinePose(camera, obs, solution.pose);
     if (refined.converged && refined.pose.isFinite()) {
       solution.pose = refined.pose;
@@ -163,12 +167,8 @@ core::Result<core::PoseSolution> OpenCvPnpSolver::solve(const core::SolverInput&
       model = core::MisfitModel::Full;
     }
   }
-  core::acceptSolution(solution, camera, obs, model, max_rms_px_);
+  core::acceptSolution(solution, camera, obs, model, options_.max_reprojection_rms_px);
   return solution;
-}
-
-std::unique_ptr<core::PoseSolver> OpenCvPnpSolverFactory::createSolver(const core::PluginContext&) {
-  return std::make_unique<OpenCvPnpSolver>();
 }
 
 }  // namespace docksight::plugins::opencv_pnp

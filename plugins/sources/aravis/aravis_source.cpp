@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "docksight/io/model_files.hpp"
+#include "plugin_metadata.hpp"
 
 namespace docksight::plugins::aravis {
 
@@ -32,44 +33,53 @@ std::string takeError(GError* error, const std::string& what) {
 
 AravisSource::~AravisSource() { close(); }
 
+const core::ParameterBinder<AravisSettings>& aravisParameterBinder() {
+  using S = AravisSettings;
+  static const core::ParameterBinder<S> binder(core::schemaFromMetadataJson(kMetadataJson),
+                                               {{"device", &S::device},
+                                                {"pixel_format", &S::pixel_format},
+                                                {"frame_rate_hz", &S::frame_rate_hz},
+                                                {"exposure_us", &S::exposure_us},
+                                                {"gain_db", &S::gain_db},
+                                                {"timeout_ms", &S::timeout_ms},
+                                                {"buffers", &S::buffers},
+                                                {"camera_model", &S::camera_model},
+                                                {"horizontal_fov_deg", &S::horizontal_fov_deg}});
+  return binder;
+}
+
+AravisSource::AravisSource() : settings_(aravisParameterBinder().defaults()) {}
+
 Status AravisSource::configure(const core::ParameterSet& parameters) {
-  const std::string device = parameters.getString("device", device_);
-  const std::string format = parameters.getString("pixel_format", pixel_format_);
-  if (camera_ && (device != device_ || format != pixel_format_))
+  auto next = aravisParameterBinder().apply(parameters, settings_);
+  if (!next) return Status::error(std::string(kPluginId) + ": " + next.error());
+  if (camera_ && (next->device != settings_.device || next->pixel_format != settings_.pixel_format))
     return Status::error("device and pixel_format cannot change while the camera is open");
-  device_ = device;
-  pixel_format_ = format;
-  frame_rate_hz_ = parameters.getDouble("frame_rate_hz", frame_rate_hz_);
-  initial_exposure_us_ = parameters.getDouble("exposure_us", initial_exposure_us_);
-  initial_gain_db_ = parameters.getDouble("gain_db", initial_gain_db_);
-  timeout_ms_ = static_cast<int>(parameters.getInt("timeout_ms", timeout_ms_));
-  buffers_ = static_cast<int>(parameters.getInt("buffers", buffers_));
-  camera_model_path_ = parameters.getString("camera_model", camera_model_path_);
-  horizontal_fov_deg_ = parameters.getDouble("horizontal_fov_deg", horizontal_fov_deg_);
+  settings_ = std::move(next).value();
   return Status::ok();
 }
 
 Status AravisSource::open() {
   if (camera_) return Status::ok();
   GError* error = nullptr;
-  camera_ = arv_camera_new(device_.empty() ? nullptr : device_.c_str(), &error);
+  camera_ = arv_camera_new(settings_.device.empty() ? nullptr : settings_.device.c_str(), &error);
   if (!camera_)
-    return Status::error(takeError(error, device_.empty() ? std::string("no GenICam camera found")
-                                                           : "cannot open camera '" + device_ + "'"));
+    return Status::error(takeError(error, settings_.device.empty() ? std::string("no GenICam camera found")
+                                                           : "cannot open camera '" + settings_.device + "'"));
   const char* id = arv_camera_get_device_id(camera_, nullptr);
-  device_id_ = id ? id : device_;
+  device_id_ = id ? id : settings_.device;
 
-  const ArvPixelFormat format = pixel_format_ == "mono16"   ? ARV_PIXEL_FORMAT_MONO_16
-                                : pixel_format_ == "mono12" ? ARV_PIXEL_FORMAT_MONO_12
+  const ArvPixelFormat format = settings_.pixel_format == "mono16"   ? ARV_PIXEL_FORMAT_MONO_16
+                                : settings_.pixel_format == "mono12" ? ARV_PIXEL_FORMAT_MONO_12
                                                             : ARV_PIXEL_FORMAT_MONO_8;
   arv_camera_set_pixel_format(camera_, format, &error);
   if (error) {
-    const std::string message = takeError(error, "camera '" + device_id_ + "' refuses pixel format " + pixel_format_);
+    const std::string message = takeError(error, "camera '" + device_id_ + "' refuses pixel format " + settings_.pixel_format);
     close();
     return Status::error(message);
   }
-  if (frame_rate_hz_ > 0.0) {
-    arv_camera_set_frame_rate(camera_, frame_rate_hz_, &error);
+  if (settings_.frame_rate_hz > 0.0) {
+    arv_camera_set_frame_rate(camera_, settings_.frame_rate_hz, &error);
     if (error) g_clear_error(&error);  // not every camera has a frame-rate feature
   }
   gint x = 0, y = 0, width = 0, height = 0;
@@ -100,27 +110,27 @@ Status AravisSource::open() {
   if (error) g_clear_error(&error);
   capabilities_.frame_rate_hz = rate > 0.0 ? rate : 0.0;
 
-  if (!camera_model_path_.empty()) {
-    auto model = core::loadCameraModel(camera_model_path_);
+  if (!settings_.camera_model.empty()) {
+    auto model = core::loadCameraModel(settings_.camera_model);
     if (!model) {
       close();
       return model.status();
     }
     if (model->width_px != width || model->height_px != height) {
       close();
-      return Status::error(camera_model_path_ + ": describes " + std::to_string(model->width_px) + "x" +
+      return Status::error(settings_.camera_model + ": describes " + std::to_string(model->width_px) + "x" +
                            std::to_string(model->height_px) + " but the camera delivers " + std::to_string(width) + "x" +
                            std::to_string(height));
     }
     camera_model_ = model.value();
   } else {
-    const double focal_px = 0.5 * width / std::tan(0.5 * horizontal_fov_deg_ * M_PI / 180.0);
+    const double focal_px = 0.5 * width / std::tan(0.5 * settings_.horizontal_fov_deg * M_PI / 180.0);
     camera_model_ = core::CameraModel(width, height, 0.5 * (width - 1), 0.5 * (height - 1), focal_px, focal_px);
   }
-  camera_model_.pixel_format = pixel_format_ == "mono8" ? core::PixelFormat::Mono8 : core::PixelFormat::Mono16;
+  camera_model_.pixel_format = settings_.pixel_format == "mono8" ? core::PixelFormat::Mono8 : core::PixelFormat::Mono16;
 
-  if (capabilities_.exposure_control) (void)setExposure(initial_exposure_us_);
-  if (capabilities_.gain_control) (void)setGain(initial_gain_db_);
+  if (capabilities_.exposure_control) (void)setExposure(settings_.exposure_us);
+  if (capabilities_.gain_control) (void)setGain(settings_.gain_db);
   return Status::ok();
 }
 
@@ -132,7 +142,7 @@ Status AravisSource::start() {
   if (!stream_) return Status::error(takeError(error, "camera '" + device_id_ + "': cannot create a stream"));
   const guint payload = arv_camera_get_payload(camera_, &error);
   if (error) return Status::error(takeError(error, "camera '" + device_id_ + "': no payload size"));
-  for (int i = 0; i < buffers_; ++i) arv_stream_push_buffer(stream_, arv_buffer_new(payload, nullptr));
+  for (int i = 0; i < settings_.buffers; ++i) arv_stream_push_buffer(stream_, arv_buffer_new(payload, nullptr));
   arv_camera_set_acquisition_mode(camera_, ARV_ACQUISITION_MODE_CONTINUOUS, &error);
   if (error) g_clear_error(&error);
   arv_camera_start_acquisition(camera_, &error);
@@ -161,8 +171,8 @@ void AravisSource::close() {
 
 core::Result<core::FramePtr> AravisSource::grab() {
   if (!acquiring_ || !stream_) return Status::error("the camera is not started");
-  ArvBuffer* buffer = arv_stream_timeout_pop_buffer(stream_, static_cast<guint64>(timeout_ms_) * 1000u);
-  if (!buffer) return Status::timeout("no frame from camera '" + device_id_ + "' in " + std::to_string(timeout_ms_) + " ms");
+  ArvBuffer* buffer = arv_stream_timeout_pop_buffer(stream_, static_cast<guint64>(settings_.timeout_ms) * 1000u);
+  if (!buffer) return Status::timeout("no frame from camera '" + device_id_ + "' in " + std::to_string(settings_.timeout_ms) + " ms");
   const auto requeue = [this, buffer] { arv_stream_push_buffer(stream_, buffer); };
   if (arv_buffer_get_status(buffer) != ARV_BUFFER_STATUS_SUCCESS) {
     requeue();

@@ -6,15 +6,31 @@
 #include <string>
 
 #include "docksight/interfaces/frame_source.hpp"
+#include "docksight/parameter_binding.hpp"
 
 typedef struct _ArvCamera ArvCamera;
 typedef struct _ArvStream ArvStream;
 
 namespace docksight::plugins::aravis {
 
+// Each member is a parameter of metadata.json.
+struct AravisSettings final {
+  std::string device;
+  std::string pixel_format;
+  double frame_rate_hz{};
+  double exposure_us{};  // at start
+  double gain_db{};      // at start
+  int timeout_ms{};
+  int buffers{};
+  std::string camera_model;
+  double horizontal_fov_deg{};
+};
+
+const core::ParameterBinder<AravisSettings>& aravisParameterBinder();
+
 class AravisSource final : public core::FrameSource {
  public:
-  AravisSource() = default;
+  AravisSource();
   ~AravisSource() override;
   AravisSource(const AravisSource&) = delete;
   AravisSource& operator=(const AravisSource&) = delete;
@@ -33,15 +49,7 @@ class AravisSource final : public core::FrameSource {
   core::CameraModel cameraModel() const override { return camera_model_; }
 
  private:
-  std::string device_;
-  std::string pixel_format_ = "mono8";
-  double frame_rate_hz_ = 0.0;
-  double initial_exposure_us_ = 10000.0;
-  double initial_gain_db_ = 0.0;
-  int timeout_ms_ = 2000;
-  int buffers_ = 8;
-  std::string camera_model_path_;
-  double horizontal_fov_deg_ = 40.0;
+  AravisSettings settings_;
 
   ArvCamera* camera_ = nullptr;
   ArvStream* stream_ = nullptr;

@@ -1,19 +1,13 @@
 // The `sequence` source plugin's factory.
-#include <QObject>
-
+#include "docksight/interfaces/plugin_factory.hpp"
 #include "sequence_source.hpp"
 
 namespace docksight::plugins::sequence {
 
-class SequenceSourcePlugin final : public QObject, public core::FrameSourceFactory {
+class SequenceSourcePlugin final : public core::SourceFactoryOf<SequenceSource> {
   Q_OBJECT
   Q_PLUGIN_METADATA(IID DOCKSIGHT_FRAME_SOURCE_IID FILE "metadata.json")
   Q_INTERFACES(docksight::core::FrameSourceFactory)
-
- public:
-  std::unique_ptr<core::FrameSource> createSource(const core::PluginContext&) override {
-    return std::make_unique<SequenceSource>();
-  }
 };
 
 }  // namespace docksight::plugins::sequence

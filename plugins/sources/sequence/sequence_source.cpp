@@ -2,39 +2,52 @@
 
 #include <thread>
 
+#include "plugin_metadata.hpp"
+
 namespace docksight::plugins::sequence {
 
 using core::Status;
 
+const core::ParameterBinder<SequenceSettings>& sequenceParameterBinder() {
+  using S = SequenceSettings;
+  static const core::ParameterBinder<S> binder(core::schemaFromMetadataJson(kMetadataJson),
+                                               {{"path", &S::path},
+                                                {"real_time", &S::real_time},
+                                                {"loop", &S::loop},
+                                                {"start_frame", &S::start_frame}});
+  return binder;
+}
+
+SequenceSource::SequenceSource() : settings_(sequenceParameterBinder().defaults()) {}
+
 Status SequenceSource::configure(const core::ParameterSet& parameters) {
-  const std::string path = parameters.getString("path", path_);
-  if (reader_ && path != path_) return Status::error("the sequence path cannot change while the source is open");
-  path_ = path;
-  real_time_ = parameters.getBool("real_time", real_time_);
-  loop_ = parameters.getBool("loop", loop_);
-  start_frame_ = static_cast<std::size_t>(parameters.getInt("start_frame", static_cast<std::int64_t>(start_frame_)));
+  auto next = sequenceParameterBinder().apply(parameters, settings_);
+  if (!next) return Status::error(std::string(kPluginId) + ": " + next.error());
+  if (reader_ && next->path != settings_.path)
+    return Status::error("the sequence path cannot change while the source is open");
+  settings_ = std::move(next).value();
   // Open eagerly so that the camera and UUV models are known as soon as the path is.
-  if (!reader_ && !path_.empty()) return open();
+  if (!reader_ && !settings_.path.empty()) return open();
   return Status::ok();
 }
 
 Status SequenceSource::open() {
   if (reader_) return Status::ok();
-  if (path_.empty()) return Status::error("no sequence directory given (parameter 'path')");
-  auto reader = core::SequenceReader::open(path_);
+  if (settings_.path.empty()) return Status::error("no sequence directory given (parameter 'path')");
+  auto reader = core::SequenceReader::open(settings_.path);
   if (!reader) return reader.status();
   reader_ = std::move(reader).value();
   if (reader_->frameCount() == 0) {
     reader_.reset();
-    return Status::error(path_ + ": the sequence has no frames");
+    return Status::error(settings_.path + ": the sequence has no frames");
   }
-  if (start_frame_ >= reader_->frameCount()) {
+  if (settings_.start_frame >= reader_->frameCount()) {
     const auto count = reader_->frameCount();
     reader_.reset();
-    return Status::error(path_ + ": start_frame " + std::to_string(start_frame_) + " is past the last frame (" +
+    return Status::error(settings_.path + ": start_frame " + std::to_string(settings_.start_frame) + " is past the last frame (" +
                          std::to_string(count) + " frames)");
   }
-  next_index_ = start_frame_;
+  next_index_ = settings_.start_frame;
   return Status::ok();
 }
 
@@ -58,13 +71,13 @@ void SequenceSource::close() {
 core::Result<core::FramePtr> SequenceSource::grab() {
   if (!reader_ || !running_) return Status::error("the source is not started");
   if (next_index_ >= reader_->frameCount()) {
-    if (!loop_) return Status::endOfStream();
+    if (!settings_.loop) return Status::endOfStream();
     next_index_ = 0;
     wall_start_.reset();
   }
   auto frame = reader_->read(next_index_++);
   if (!frame) return frame.status();
-  if (real_time_) {
+  if (settings_.real_time) {
     const double t_s = frame.value()->timestamp_s();
     if (!wall_start_) {
       wall_start_ = std::chrono::steady_clock::now();
@@ -82,7 +95,7 @@ core::Result<core::FramePtr> SequenceSource::grab() {
 
 core::SourceCapabilities SequenceSource::capabilities() const {
   core::SourceCapabilities capabilities;
-  capabilities.live = real_time_;
+  capabilities.live = settings_.real_time;
   capabilities.exposure_control = false;
   capabilities.gain_control = false;
   capabilities.ground_truth = reader_ && reader_->hasTruth();

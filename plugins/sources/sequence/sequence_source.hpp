@@ -8,11 +8,24 @@
 
 #include "docksight/interfaces/frame_source.hpp"
 #include "docksight/io/sequence.hpp"
+#include "docksight/parameter_binding.hpp"
 
 namespace docksight::plugins::sequence {
 
+// Each member is a parameter of metadata.json.
+struct SequenceSettings final {
+  std::string path;
+  bool real_time{};
+  bool loop{};
+  std::size_t start_frame{};
+};
+
+const core::ParameterBinder<SequenceSettings>& sequenceParameterBinder();
+
 class SequenceSource final : public core::FrameSource {
  public:
+  SequenceSource();
+
   core::Status configure(const core::ParameterSet& parameters) override;
   core::Status open() override;
   core::Status start() override;
@@ -28,10 +41,7 @@ class SequenceSource final : public core::FrameSource {
   std::optional<core::UuvModel> uuvModel() const override;
 
  private:
-  std::string path_;
-  bool real_time_ = false;
-  bool loop_ = false;
-  std::size_t start_frame_ = 0;
+  SequenceSettings settings_;
   std::unique_ptr<core::SequenceReader> reader_;
   std::size_t next_index_ = 0;
   bool running_ = false;

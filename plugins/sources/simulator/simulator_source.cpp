@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "docksight/io/model_files.hpp"
+#include "plugin_metadata.hpp"
 
 namespace docksight::plugins::simulator {
 
@@ -19,28 +20,59 @@ constexpr double kExposureStep_us = 1.0;
 constexpr double kMaxGain_db = 24.0;
 constexpr double kGainStep_db = 0.1;
 
-std::optional<double> overrideOf(const core::ParameterSet& parameters, const std::string& name) {
-  const double value = parameters.getDouble(name, -1.0);
+std::optional<double> overrideOf(double value) {
   if (value < 0.0) return std::nullopt;  // -1: the scenario's own value
   return value;
 }
 
 }  // namespace
 
-SimulatorSource::SimulatorSource(core::PluginContext context) : context_(std::move(context)) {}
+const core::ParameterBinder<SimulatorSettings>& simulatorParameterBinder() {
+  using S = SimulatorSettings;
+  static const core::ParameterBinder<S> binder(core::schemaFromMetadataJson(kMetadataJson),
+                                               {{"scenario", &S::scenario},
+                                                {"seed", &S::seed},
+                                                {"frames", &S::frames},
+                                                {"loop", &S::loop},
+                                                {"real_time", &S::real_time},
+                                                {"frame_rate_hz", &S::frame_rate_hz},
+                                                {"depth_m", &S::depth_m},
+                                                {"turbidity", &S::turbidity},
+                                                {"led_current_ma", &S::led_current_ma},
+                                                {"ambient", &S::ambient},
+                                                {"distractors", &S::distractors},
+                                                {"sun_glare", &S::sun_glare},
+                                                {"flashing", &S::flashing},
+                                                {"exposure_us", &S::exposure_us},
+                                                {"gain_db", &S::gain_db},
+                                                {"camera", &S::camera},
+                                                {"uuv_model", &S::uuv_model}});
+  return binder;
+}
+
+SimulatorSource::SimulatorSource(core::PluginContext context)
+    : context_(std::move(context)), settings_(simulatorParameterBinder().defaults()) {
+  applyInitialExposure();
+}
+
+void SimulatorSource::applyInitialExposure() {
+  exposure_us_ = std::clamp(std::round(settings_.exposure_us), core::SceneRenderer::kMinExposure_us,
+                            core::SceneRenderer::kMaxExposure_us);
+  gain_db_ = std::clamp(settings_.gain_db, 0.0, kMaxGain_db);
+}
 
 core::ScenarioOptions SimulatorSource::scenarioOptions() const {
   core::ScenarioOptions options;
-  options.seed = static_cast<std::uint64_t>(std::max<std::int64_t>(parameters_.getInt("seed", 1), 0));
-  options.frames = static_cast<std::size_t>(std::max<std::int64_t>(parameters_.getInt("frames", 0), 0));
-  options.frame_rate_hz = parameters_.getDouble("frame_rate_hz", 10.0);
-  options.depth_m = overrideOf(parameters_, "depth_m");
-  options.attenuation_per_m = overrideOf(parameters_, "turbidity");
-  options.led_current_ma = overrideOf(parameters_, "led_current_ma");
-  options.ambient_scale = overrideOf(parameters_, "ambient");
-  options.distractor_count = static_cast<int>(parameters_.getInt("distractors", 0));
-  if (parameters_.getBool("sun_glare", false)) options.sun_glare = true;
-  if (parameters_.getBool("flashing", false)) options.flashing = true;
+  options.seed = static_cast<std::uint64_t>(settings_.seed);
+  options.frames = static_cast<std::size_t>(settings_.frames);
+  options.frame_rate_hz = settings_.frame_rate_hz;
+  options.depth_m = overrideOf(settings_.depth_m);
+  options.attenuation_per_m = overrideOf(settings_.turbidity);
+  options.led_current_ma = overrideOf(settings_.led_current_ma);
+  options.ambient_scale = overrideOf(settings_.ambient);
+  options.distractor_count = settings_.distractors;
+  if (settings_.sun_glare) options.sun_glare = true;
+  if (settings_.flashing) options.flashing = true;
   return options;
 }
 
@@ -51,48 +83,42 @@ std::string SimulatorSource::resourcePath(const std::string& relative) const {
 }
 
 Status SimulatorSource::configure(const core::ParameterSet& parameters) {
+  auto next = simulatorParameterBinder().apply(parameters, settings_);
+  if (!next) return Status::error(std::string(kPluginId) + ": " + next.error());
   if (open_) {
-    for (const char* fixed : {"camera", "uuv_model"}) {
-      if (parameters.contains(fixed) &&
-          parameters.getString(fixed, "") != parameters_.getString(fixed, parameters.getString(fixed, ""))) {
-        return Status::error(std::string("simulator: '") + fixed + "' cannot change while the source is open");
-      }
-    }
+    if (next->camera != settings_.camera)
+      return Status::error(std::string(kPluginId) + ": 'camera' cannot change while the source is open");
+    if (next->uuv_model != settings_.uuv_model)
+      return Status::error(std::string(kPluginId) + ": 'uuv_model' cannot change while the source is open");
   }
-  const std::string old_scenario = parameters_.getString("scenario", "docking");
-  core::ParameterSet merged = parameters_;
-  merged.merge(parameters);
-  const core::ParameterSet previous = parameters_;
-  parameters_ = merged;
+  const SimulatorSettings previous = settings_;
+  settings_ = std::move(next).value();
   if (!open_) {
-    exposure_us_ = std::clamp(std::round(parameters_.getDouble("exposure_us", 10000.0)),
-                              core::SceneRenderer::kMinExposure_us, core::SceneRenderer::kMaxExposure_us);
-    gain_db_ = std::clamp(parameters_.getDouble("gain_db", 0.0), 0.0, kMaxGain_db);
+    applyInitialExposure();
     return Status::ok();
   }
   // Live: the conditions change from the next frame; a new scenario starts at its beginning.
-  const std::string name = parameters_.getString("scenario", "docking");
-  auto scenario = core::makeScenario(name, scenarioOptions());
+  auto scenario = core::makeScenario(settings_.scenario, scenarioOptions());
   if (!scenario) {
-    parameters_ = previous;
-    return Status::error("simulator: " + scenario.error());
+    settings_ = previous;
+    return Status::error(std::string(kPluginId) + ": " + scenario.error());
   }
   scenario_ = std::move(scenario).value();
-  if (name != old_scenario) next_index_ = 0;
+  if (settings_.scenario != previous.scenario) next_index_ = 0;
   return Status::ok();
 }
 
 Status SimulatorSource::open() {
   if (open_) return Status::ok();
-  const std::string camera_name = parameters_.getString("camera", "camera-696x520");
+  const std::string& camera_name = settings_.camera;
   if (camera_name.find('/') != std::string::npos || camera_name.find("..") != std::string::npos) {
     return Status::error("simulator: camera must name a model in the resources' models folder, got '" + camera_name + "'");
   }
   auto camera = core::loadCameraModel(resourcePath("models/" + camera_name + ".json"));
   if (!camera) return Status::error("simulator: " + camera.error());
-  auto uuv = core::loadUuvModel(resourcePath(parameters_.getString("uuv_model", "models/iver2-5led.json")));
+  auto uuv = core::loadUuvModel(resourcePath(settings_.uuv_model));
   if (!uuv) return Status::error("simulator: " + uuv.error());
-  auto scenario = core::makeScenario(parameters_.getString("scenario", "docking"), scenarioOptions());
+  auto scenario = core::makeScenario(settings_.scenario, scenarioOptions());
   if (!scenario) return Status::error("simulator: " + scenario.error());
   auto renderer = std::make_unique<core::SceneRenderer>(camera.value(), uuv.value());
   if (auto why = renderer->problem()) return Status::error("simulator: " + *why);
@@ -130,10 +156,10 @@ void SimulatorSource::close() {
 
 Result<core::FramePtr> SimulatorSource::grab() {
   if (!open_ || !started_) return Status::error("simulator: grab() needs open() and start() first");
-  const double frame_rate_hz = parameters_.getDouble("frame_rate_hz", 10.0);
+  const double frame_rate_hz = settings_.frame_rate_hz;
   const auto frame_period_ns = static_cast<std::int64_t>(std::llround(1e9 / frame_rate_hz));
   if (next_index_ >= scenario_->frameCount()) {
-    if (!parameters_.getBool("loop", false) || scenario_->frameCount() == 0) return Status::endOfStream();
+    if (!settings_.loop || scenario_->frameCount() == 0) return Status::endOfStream();
     loop_offset_ns_ += static_cast<std::int64_t>(scenario_->frameCount()) * frame_period_ns;
     next_index_ = 0;
   }
@@ -144,11 +170,11 @@ Result<core::FramePtr> SimulatorSource::grab() {
   request.conditions = sample->conditions;
   request.exposure_us = exposure_us_;
   request.gain_db = gain_db_;
-  request.seed = static_cast<std::uint64_t>(std::max<std::int64_t>(parameters_.getInt("seed", 1), 0));
+  request.seed = static_cast<std::uint64_t>(settings_.seed);
   request.frame_index = sequence_;
   request.timestamp_ns = sample->timestamp_ns + loop_offset_ns_;
 
-  if (parameters_.getBool("real_time", false)) {
+  if (settings_.real_time) {
     // A camera delivers a frame per frame period, or per exposure when that is longer.
     std::this_thread::sleep_until(next_due_);
     const double period_s = std::max(1.0 / frame_rate_hz, exposure_us_ * 1e-6);
@@ -157,6 +183,7 @@ Result<core::FramePtr> SimulatorSource::grab() {
   }
   auto frame = renderer_->render(request);
   if (!frame) return frame.status();
+  frame->camera_id = kPluginId;
   ++next_index_;
   ++sequence_;
   return core::FramePtr(std::make_shared<const core::Frame>(std::move(frame).value()));
@@ -164,7 +191,7 @@ Result<core::FramePtr> SimulatorSource::grab() {
 
 core::SourceCapabilities SimulatorSource::capabilities() const {
   core::SourceCapabilities caps;
-  caps.live = parameters_.getBool("real_time", false);
+  caps.live = settings_.real_time;
   caps.exposure_control = true;
   caps.gain_control = true;
   caps.ground_truth = true;
@@ -172,7 +199,7 @@ core::SourceCapabilities SimulatorSource::capabilities() const {
   caps.exposure_max_us = core::SceneRenderer::kMaxExposure_us;
   caps.gain_min_db = 0.0;
   caps.gain_max_db = kMaxGain_db;
-  caps.frame_rate_hz = parameters_.getDouble("frame_rate_hz", 10.0);
+  caps.frame_rate_hz = settings_.frame_rate_hz;
   return caps;
 }
 

@@ -5,11 +5,37 @@
 #include <memory>
 #include <optional>
 
+#include <string>
+
 #include "docksight/interfaces/frame_source.hpp"
+#include "docksight/parameter_binding.hpp"
 #include "docksight/simulator/scenario.hpp"
 #include "docksight/simulator/simulator.hpp"
 
 namespace docksight::plugins::simulator {
+
+// Each member is a parameter of metadata.json. A negative condition keeps the scenario's own.
+struct SimulatorSettings final {
+  std::string scenario;
+  std::int64_t seed{};
+  std::int64_t frames{};
+  bool loop{};
+  bool real_time{};
+  double frame_rate_hz{};
+  double depth_m{};
+  double turbidity{};
+  double led_current_ma{};
+  double ambient{};
+  int distractors{};
+  bool sun_glare{};
+  bool flashing{};
+  double exposure_us{};
+  double gain_db{};
+  std::string camera;
+  std::string uuv_model;
+};
+
+const core::ParameterBinder<SimulatorSettings>& simulatorParameterBinder();
 
 class SimulatorSource final : public core::FrameSource {
  public:
@@ -33,10 +59,10 @@ class SimulatorSource final : public core::FrameSource {
  private:
   core::ScenarioOptions scenarioOptions() const;
   std::string resourcePath(const std::string& relative) const;
-  void applyConditionOverrides(core::SceneConditions& conditions) const;
+  void applyInitialExposure();
 
   core::PluginContext context_;
-  core::ParameterSet parameters_;
+  SimulatorSettings settings_;
   bool open_ = false;
   bool started_ = false;
   core::CameraModel camera_;
@@ -46,8 +72,8 @@ class SimulatorSource final : public core::FrameSource {
   std::size_t next_index_ = 0;
   std::uint64_t sequence_ = 0;
   std::int64_t loop_offset_ns_ = 0;
-  double exposure_us_ = 10000.0;
-  double gain_db_ = 0.0;
+  double exposure_us_{};
+  double gain_db_{};
   std::chrono::steady_clock::time_point next_due_;
 };
 

@@ -90,7 +90,7 @@ void runBoth(benchmark::State& state, bool windows) {
     (void)gradient.detect(input);
     input.regions_of_interest = bench.windows;
   }
-  FusionParameters fusion;
+  const FusionParameters fusion = fusionParameterBinder().defaults();
   std::size_t fused_count = 0;
   for (auto _ : state) {
     auto a = threshold.detect(input);

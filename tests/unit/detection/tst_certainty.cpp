@@ -7,6 +7,15 @@ using docksight::core::gradientCertainty;
 using docksight::core::thresholdCertainty;
 using docksight::core::ThresholdCertaintyRules;
 
+namespace {
+
+// The report's rules, which the threshold detector's metadata declares as its defaults.
+constexpr ThresholdCertaintyRules kReportRules{.bright_fraction = 0.9, .bright_min_area_px = 10.0,
+                                               .medium_fraction = 0.7, .medium_min_area_px = 20.0,
+                                               .full_area_px = 20.0};
+
+}  // namespace
+
 class TestCertainty final : public QObject {
   Q_OBJECT
 
@@ -46,11 +55,11 @@ class TestCertainty final : public QObject {
     QFETCH(double, area);
     QFETCH(double, full_scale);
     QFETCH(double, expected);
-    QCOMPARE(thresholdCertainty(mean, area, full_scale, ThresholdCertaintyRules{}), expected);
+    QCOMPARE(thresholdCertainty(mean, area, full_scale, kReportRules), expected);
   }
 
   void thresholdRulesAreParameters() {
-    ThresholdCertaintyRules rules;
+    ThresholdCertaintyRules rules = kReportRules;
     rules.bright_fraction = 0.5;
     rules.bright_min_area_px = 2.0;
     QCOMPARE(thresholdCertainty(128.0, 2.0, 255.0, rules), 1.0);

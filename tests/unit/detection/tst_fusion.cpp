@@ -98,21 +98,23 @@ class TestFusion final : public QObject {
   }
 
   void schemaAndParameters() {
-    const ParameterSchema schema = fusionSchema();
+    const ParameterBinder<FusionParameters>& binder = fusionParameterBinder();
+    QVERIFY2(binder.status().isOk(), binder.status().message().c_str());
+    const ParameterSchema& schema = binder.schema();
     QVERIFY(findSpec(schema, "separation_px") != nullptr);
     QVERIFY(findSpec(schema, "min_certainty") != nullptr);
     ParameterSet values;
     values.set("separation_px", 12.5);
-    auto parsed = fusionParametersFrom(values);
+    auto parsed = binder.apply(values, binder.defaults());
     QVERIFY(parsed.isOk());
     QCOMPARE(parsed->separation_px, 12.5);
-    QCOMPARE(parsed->min_certainty, FusionParameters{}.min_certainty);
+    QCOMPARE(parsed->min_certainty, std::get<double>(findSpec(schema, "min_certainty")->default_value));
     ParameterSet bad;
     bad.set("min_certainty", 2.0);
-    QVERIFY(!fusionParametersFrom(bad).isOk());
+    QVERIFY(!binder.apply(bad, binder.defaults()).isOk());
     ParameterSet unknown;
     unknown.set("separation", 1.0);
-    auto rejected = fusionParametersFrom(unknown);
+    auto rejected = binder.apply(unknown, binder.defaults());
     QVERIFY(!rejected.isOk());
     QVERIFY(!rejected.error().empty());
   }

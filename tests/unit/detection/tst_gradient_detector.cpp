@@ -16,6 +16,7 @@ using namespace docksight::testing;
 using docksight::plugins::gradient::GradientDetector;
 using docksight::plugins::gradient::GradientImage;
 using docksight::plugins::gradient::GradientParameters;
+using docksight::plugins::gradient::gradientParameterBinder;
 using docksight::plugins::threshold::ThresholdDetector;
 
 namespace {
@@ -72,6 +73,23 @@ class TestGradientDetector final : public QObject {
   Q_OBJECT
 
  private Q_SLOTS:
+  // metadata.json is the one declaration: every parameter is bound to a member and starts at
+  // its declared default; a kernel without a centre is refused beyond the schema's range.
+  void defaultsComeFromTheSchema() {
+    const auto& binder = gradientParameterBinder();
+    QVERIFY2(binder.status().isOk(), binder.status().message().c_str());
+    GradientDetector detector;
+    const ParameterSet values = binder.valuesOf(detector.parameters());
+    for (const auto& spec : binder.schema())
+      QVERIFY2(values.values().at(spec.name) == spec.default_value, spec.name.c_str());
+    ParameterSet even;
+    even.set("sobel_kernel_px", std::int64_t{4});
+    const Status refused = detector.setParameters(even);
+    QVERIFY(!refused.isOk());
+    QVERIFY(refused.message().find("sobel_kernel_px") != std::string::npos);
+    QCOMPARE(detector.parameters().sobel_kernel_px, 5);
+  }
+
   void fusedGradientEqualsOpenCv_data() {
     QTest::addColumn<int>("width");
     QTest::addColumn<int>("height");

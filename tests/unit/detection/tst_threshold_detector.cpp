@@ -11,7 +11,7 @@ using namespace docksight::core;
 using namespace docksight::testing;
 using docksight::plugins::threshold::ThresholdDetector;
 using docksight::plugins::threshold::ThresholdParameters;
-using docksight::plugins::threshold::thresholdSchema;
+using docksight::plugins::threshold::thresholdParameterBinder;
 
 namespace {
 
@@ -42,14 +42,17 @@ class TestThresholdDetector final : public QObject {
   Q_OBJECT
 
  private Q_SLOTS:
+  // metadata.json is the one declaration: every parameter is bound to a member and starts at
+  // its declared default.
   void defaultsComeFromTheSchema() {
-    QVERIFY(!thresholdSchema().empty());
+    const auto& binder = thresholdParameterBinder();
+    QVERIFY2(binder.status().isOk(), binder.status().message().c_str());
+    QVERIFY(!binder.schema().empty());
     ThresholdDetector detector;
-    const ThresholdParameters& p = detector.parameters();
-    QCOMPARE(p.percentile, std::get<double>(findSpec(thresholdSchema(), "percentile")->default_value));
-    QCOMPARE(static_cast<std::int64_t>(p.erode_px), std::get<std::int64_t>(findSpec(thresholdSchema(), "erode_px")->default_value));
-    QCOMPARE(p.certainty.bright_fraction, std::get<double>(findSpec(thresholdSchema(), "bright_fraction")->default_value));
-    QVERIFY(p.channel == ChannelChoice::Luminance);
+    const ParameterSet values = binder.valuesOf(detector.parameters());
+    for (const auto& spec : binder.schema())
+      QVERIFY2(values.values().at(spec.name) == spec.default_value, spec.name.c_str());
+    QVERIFY(detector.parameters().channel == ChannelChoice::Luminance);
   }
 
   void sameBlobsAsTheOpenCvChain_data() {

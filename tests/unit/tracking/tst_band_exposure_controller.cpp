@@ -9,6 +9,7 @@
 
 #include "docksight/tracking/band_exposure_controller.hpp"
 #include "docksight/tracking/report_exposure_controller.hpp"
+#include "docksight/tracking/tracker_settings.hpp"
 
 using namespace docksight::core;
 
@@ -84,7 +85,7 @@ class TestBandExposureController final : public QObject {
   void convergesWithoutHunting() {
     QFETCH(double, slope_px);
     QFETCH(double, start_us);
-    BandExposureController controller;
+    BandExposureController controller(defaultTrackerSettings().band);
     const double e0_us = 10.0;
     const Run run = simulate(controller, slope_px, start_us, e0_us, e0_us, 100, 0);
     qInfo("slope %.0f px: %d commands, %d reversals, final area %.1f px", slope_px, run.commands, run.reversals,
@@ -93,7 +94,7 @@ class TestBandExposureController final : public QObject {
     QVERIFY(run.final_area_px <= controller.targetHighAreaPx());
     QVERIFY2(run.reversals <= 1, "the controller hunts");
     // Once arrived it stays put: no command at all in the last half of the run.
-    BandExposureController again;
+    BandExposureController again(defaultTrackerSettings().band);
     const Run longer = simulate(again, slope_px, start_us, e0_us, e0_us, 200, 0);
     QCOMPARE(longer.commands, run.commands);
   }
@@ -106,7 +107,7 @@ class TestBandExposureController final : public QObject {
   }
   void followsApproach() {
     QFETCH(double, slope_px);
-    BandExposureController controller;
+    BandExposureController controller(defaultTrackerSettings().band);
     const Run run = simulate(controller, slope_px, 20000.0, 2000.0, 20.0, 600, 50);
     const double in_band = static_cast<double>(run.in_band_frames) / run.frames;
     qInfo("approach, slope %.0f px: %.1f %% of frames in band, %d commands, %d reversals, exposure %.0f -> %.1f us",
@@ -117,7 +118,7 @@ class TestBandExposureController final : public QObject {
   }
 
   void elasticityIsLearned() {
-    BandExposureController controller;
+    BandExposureController controller(defaultTrackerSettings().band);
     const double slope_px = 60.0;
     const Run run = simulate(controller, slope_px, 12.0, 10.0, 10.0, 30, 0);
     // The plant's area = slope ln(exposure / threshold) has the elasticity slope / area at the
@@ -132,7 +133,7 @@ class TestBandExposureController final : public QObject {
     QTest::addColumn<double>("saturated_fraction");
     QTest::addColumn<double>("peak_fraction");
     QTest::addColumn<int>("expected_direction");  // +1 up, -1 down, 0 none
-    const BandExposureSettings s;
+    const BandExposureSettings s = defaultTrackerSettings().band;
     const double centre = 0.5 * (s.low_area_px + s.high_area_px);
     QTest::newRow("saturated above centre: down") << centre + 5.0 << 0.95 << 1.0 << -1;
     QTest::newRow("saturated below centre: hold") << centre - 5.0 << 0.95 << 1.0 << 0;
@@ -145,7 +146,7 @@ class TestBandExposureController final : public QObject {
     QFETCH(double, saturated_fraction);
     QFETCH(double, peak_fraction);
     QFETCH(int, expected_direction);
-    BandExposureController controller;
+    BandExposureController controller(defaultTrackerSettings().band);
     ExposureMeasurement m;
     m.has_blob = true;
     m.applied_exposure_us = 100.0;
@@ -158,7 +159,7 @@ class TestBandExposureController final : public QObject {
   }
 
   void noQuickReversal() {
-    BandExposureSettings settings;
+    BandExposureSettings settings = defaultTrackerSettings().band;
     settings.reverse_hold_s = 1.0;
     BandExposureController controller(settings);
     ExposureMeasurement m;
@@ -180,7 +181,7 @@ class TestBandExposureController final : public QObject {
   // Another LED's blob is no response to the last step: the reversal hold made for the old
   // LED does not keep the new one out of the band, and no slope is learned from the jump.
   void anotherLedLiftsTheReversalHold() {
-    BandExposureSettings settings;
+    BandExposureSettings settings = defaultTrackerSettings().band;
     settings.reverse_hold_s = 1.0;
     BandExposureController controller(settings);
     ExposureMeasurement m;
@@ -207,7 +208,7 @@ class TestBandExposureController final : public QObject {
   }
 
   void limitsAndBadInput() {
-    BandExposureController controller;
+    BandExposureController controller(defaultTrackerSettings().band);
     ExposureMeasurement m;
     m.has_blob = true;
     m.applied_exposure_us = 100.0;
@@ -226,8 +227,8 @@ class TestBandExposureController final : public QObject {
   // For the record: the report's fixed 20 % step on a steep plant crosses the band back and
   // forth, which is what the band controller is for.
   void comparedWithReportRule() {
-    ReportExposureController report;
-    BandExposureController band;
+    ReportExposureController report(defaultTrackerSettings().report);
+    BandExposureController band(defaultTrackerSettings().band);
     const Run report_run = simulate(report, 250.0, 11.5, 10.0, 10.0, 100, 0);
     const Run band_run = simulate(band, 250.0, 11.5, 10.0, 10.0, 100, 0);
     qInfo("steep plant: report rule %d reversals, band controller %d", report_run.reversals, band_run.reversals);

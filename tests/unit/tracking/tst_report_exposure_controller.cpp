@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "docksight/tracking/report_exposure_controller.hpp"
+#include "docksight/tracking/tracker_settings.hpp"
 
 using namespace docksight::core;
 
@@ -19,7 +20,7 @@ class TestReportExposureController final : public QObject {
     QTest::addColumn<double>("max_us");
     QTest::addColumn<bool>("expect_command");
     QTest::addColumn<double>("expected_us");
-    const ReportExposureSettings s;
+    const ReportExposureSettings s = defaultTrackerSettings().report;
     const double up = 1.0 + s.step_fraction;
     const double down = 1.0 - s.step_fraction;
     QTest::newRow("small blob: up") << 10.0 << 1000.0 << 1.0 << 1e6 << true << 1000.0 * up;
@@ -41,7 +42,7 @@ class TestReportExposureController final : public QObject {
     QFETCH(double, max_us);
     QFETCH(bool, expect_command);
     QFETCH(double, expected_us);
-    ReportExposureController controller;
+    ReportExposureController controller(defaultTrackerSettings().report);
     ExposureMeasurement m;
     m.has_blob = true;
     m.blob_area_px = area_px;
@@ -54,7 +55,7 @@ class TestReportExposureController final : public QObject {
   // Step by step on a sequence of blob areas: every command is the applied exposure times the
   // rule's factor, and the camera applies it before the next frame.
   void sequence() {
-    const ReportExposureSettings s;
+    const ReportExposureSettings s = defaultTrackerSettings().report;
     ReportExposureController controller(s);
     const double areas[] = {12.0, 20.0, 33.0, 45.0, 80.0, 75.0, 68.0};
     double exposure_us = 100.0;
@@ -102,7 +103,7 @@ class TestReportExposureController final : public QObject {
     QFETCH(bool, has_blob);
     QFETCH(double, area_px);
     QFETCH(double, applied_us);
-    ReportExposureController controller;
+    ReportExposureController controller(defaultTrackerSettings().report);
     ExposureMeasurement m;
     m.has_blob = has_blob;
     m.blob_area_px = area_px;

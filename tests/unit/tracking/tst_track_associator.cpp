@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "docksight/tracking/track_associator.hpp"
+#include "docksight/tracking/tracker_settings.hpp"
 #include "tracking_test_support.hpp"
 
 using namespace docksight::core;
@@ -45,7 +46,7 @@ class TestTrackAssociator final : public QObject {
   void followsSteadyMotion() {
     QFETCH(double, vx_px_s);
     QFETCH(double, vy_px_s);
-    TrackAssociator associator;
+    TrackAssociator associator(defaultTrackerSettings().association);
     const cv::Point2d start{100.0, 100.0};
     const cv::Point2d velocity{vx_px_s, vy_px_s};
     for (int i = 0; i < 30; ++i) {
@@ -79,7 +80,7 @@ class TestTrackAssociator final : public QObject {
     QFETCH(double, jump_px);
     QFETCH(double, interval_s);
     QFETCH(bool, accepted);
-    TrackAssociator associator;
+    TrackAssociator associator(defaultTrackerSettings().association);
     const auto first = syntheticLeds({{200.0, 200.0}});
     associator.update(stepAt(0.0, first));
     const int id = associator.tracks().front().track.id;
@@ -92,7 +93,7 @@ class TestTrackAssociator final : public QObject {
   }
 
   void confirmedTracksServedFirst() {
-    TrackAssociator associator;
+    TrackAssociator associator(defaultTrackerSettings().association);
     const auto both = syntheticLeds({{100.0, 100.0}, {112.0, 100.0}});
     associator.update(stepAt(0.0, both));
     QCOMPARE(associator.tracks().size(), std::size_t{2});
@@ -106,7 +107,7 @@ class TestTrackAssociator final : public QObject {
   }
 
   void nearestWins() {
-    TrackAssociator associator;
+    TrackAssociator associator(defaultTrackerSettings().association);
     const auto two = syntheticLeds({{100.0, 100.0}, {130.0, 100.0}});
     associator.update(stepAt(0.0, two));
     const int left = associator.tracks()[0].track.id;
@@ -122,7 +123,7 @@ class TestTrackAssociator final : public QObject {
     QTest::addColumn<bool>("keep_confirmed");
     QTest::addColumn<double>("missed_s");
     QTest::addColumn<bool>("kept");
-    const AssociationSettings s;
+    const AssociationSettings s = defaultTrackerSettings().association;
     QTest::newRow("tentative, short miss") << false << false << s.tentative_coast_s * 0.5 << true;
     QTest::newRow("tentative, long miss") << false << false << s.tentative_coast_s * 2.0 << false;
     QTest::newRow("confirmed, within coast") << true << false << s.confirmed_coast_s * 0.5 << true;
@@ -134,7 +135,7 @@ class TestTrackAssociator final : public QObject {
     QFETCH(bool, keep_confirmed);
     QFETCH(double, missed_s);
     QFETCH(bool, kept);
-    TrackAssociator associator;
+    TrackAssociator associator(defaultTrackerSettings().association);
     const auto one = syntheticLeds({{50.0, 60.0}});
     associator.update(stepAt(0.0, one));
     associator.tracks().front().track.confirmed = confirmed;
@@ -150,7 +151,7 @@ class TestTrackAssociator final : public QObject {
   }
 
   void certaintyThresholds() {
-    TrackAssociator associator;
+    TrackAssociator associator(defaultTrackerSettings().association);
     const std::vector<Detection> dim{syntheticLed({10.0, 10.0}, 0.1)};
     AssociationStep step = stepAt(0.0, dim);
     step.new_track_min_certainty = 0.3;
@@ -170,7 +171,7 @@ class TestTrackAssociator final : public QObject {
   }
 
   void holdMotionWaitsInPlace() {
-    TrackAssociator associator;
+    TrackAssociator associator(defaultTrackerSettings().association);
     for (int i = 0; i < 5; ++i) {
       const auto moving = syntheticLeds({{100.0 + 5.0 * i, 100.0}});
       associator.update(stepAt(0.1 * i, moving));
@@ -181,7 +182,7 @@ class TestTrackAssociator final : public QObject {
   }
 
   void badDetectionsIgnoredAndIdsUnique() {
-    TrackAssociator associator;
+    TrackAssociator associator(defaultTrackerSettings().association);
     std::vector<Detection> detections = syntheticLeds({{10.0, 10.0}, {50.0, 50.0}});
     detections[0].centroid_px.x = std::nan("");
     detections.push_back(syntheticLed({90.0, 90.0}, std::nan("")));
@@ -199,8 +200,8 @@ class TestTrackAssociator final : public QObject {
   }
 
   void maxTracksBound() {
-    TrackAssociator associator;
-    AssociationSettings settings;
+    TrackAssociator associator(defaultTrackerSettings().association);
+    AssociationSettings settings = defaultTrackerSettings().association;
     settings.max_tracks = 3;
     associator.setSettings(settings);
     std::vector<cv::Point2d> many;

@@ -7,12 +7,14 @@ namespace docksight::core {
 //   mean >= 70 % of full scale and area >= 20 px: 1.0
 //   otherwise, area >= 20 px: mean / full scale
 //   otherwise (area < 20 px): (area / 20) * (mean / full scale)
+// Filled from the threshold detector's parameters (its metadata.json declares each one, with
+// the report's values as defaults).
 struct ThresholdCertaintyRules final {
-  double bright_fraction = 0.9;        // of full scale
-  double bright_min_area_px = 10.0;
-  double medium_fraction = 0.7;        // of full scale
-  double medium_min_area_px = 20.0;
-  double full_area_px = 20.0;          // below this area certainty scales with area
+  double bright_fraction{};     // of full scale
+  double bright_min_area_px{};
+  double medium_fraction{};     // of full scale
+  double medium_min_area_px{};
+  double full_area_px{};        // below this area certainty scales with area
 };
 
 double thresholdCertainty(double mean_intensity, double area_px, double full_scale,

@@ -6,21 +6,17 @@
 #include <vector>
 
 #include "docksight/detection.hpp"
-#include "docksight/parameters.hpp"
-#include "docksight/status.hpp"
+#include "docksight/parameter_binding.hpp"
 
 namespace docksight::core {
 
+// Owner "fusion" in the configuration; its parameters are declared in fusion.cpp.
 struct FusionParameters final {
-  double separation_px = 6.0;    // centroids closer than this are one LED
-  double min_certainty = 0.0;    // candidates below are dropped before merging
+  double separation_px{};  // centroids closer than this are one LED
+  double min_certainty{};  // candidates below are dropped before merging
 };
 
-// Owner "fusion": separation_px, min_certainty.
-ParameterSchema fusionSchema();
-// Values by name (validated against fusionSchema()); names absent keep `base`'s values.
-Result<FusionParameters> fusionParametersFrom(const ParameterSet& values,
-                                              const FusionParameters& base = {});
+const ParameterBinder<FusionParameters>& fusionParameterBinder();
 
 std::vector<Detection> fuseDetections(std::vector<Detection> candidates,
                                       const FusionParameters& parameters);

@@ -2,6 +2,7 @@
 // What a detector reads: checks on its input and the single-channel image it works on.
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
@@ -20,10 +21,8 @@ enum class ChannelChoice {
   Brightest,      // per pixel the largest of B, G, R: keeps a coloured LED at full strength
 };
 
-// "luminance", "blue", "green", "red", "brightest": the schema's choice list.
-std::vector<std::string> channelChoiceNames();
-std::string toString(ChannelChoice choice);
-std::optional<ChannelChoice> channelChoiceFromString(const std::string& text);
+// Each choice and the name a detector's "channel" parameter gives it.
+const std::vector<std::pair<std::string, ChannelChoice>>& channelChoices();
 
 // Empty when `input` can be processed, otherwise the reason it cannot (no frame, empty image,
 // floating-point or other unsupported pixel type, a mask of the wrong size or type).

@@ -1,6 +1,6 @@
 #pragma once
 // The whole watt-lsq solve of one frame, as the plugin runs it:
-//  - fewer than three LEDs: homing (bearing and elevation of the nose LED);
+//  - fewer than three LEDs: homing (bearing and elevation of the homing LED);
 //  - three LEDs: every P3P solution, each polished by Annex A's Newton iteration, the one
 //    nearest the prior chosen and the frame flagged ambiguous when another is about as near;
 //  - four or more: Annex A's Newton iteration from the prior; on a cold start (no prior, or the
@@ -17,14 +17,15 @@
 
 namespace docksight::core {
 
+// Filled from the watt-lsq plugin's parameters (its metadata.json declares each one).
 struct WattLsqPoseOptions final {
   WattLsqOptions lsq;
-  bool refine = true;
+  bool refine{};
   RefinementOptions refinement;
-  double max_reprojection_rms_px = 4.0;
-  double ambiguity_ratio = 2.0;
-  std::string homing_led_id = "nose";
-  std::string solver_id = "watt-lsq";
+  double max_reprojection_rms_px{};
+  double ambiguity_ratio{};
+  std::string homing_led_id;  // empty: the UUV model's homing LED
+  std::string solver_id;      // names the solver in its solutions and messages
 };
 
 // Error status for malformed input (no camera, unknown LED, NaN pixel, no LED at all); a

@@ -14,24 +14,27 @@
 
 namespace docksight::core {
 
+// Filled from the tracker's parameters (tracker_settings.cpp declares each one and its default).
 struct BandExposureSettings final {
-  double low_area_px = 40.0;
-  double high_area_px = 70.0;
-  double centre_tolerance_fraction = 0.25;  // of the band width: "arrived" around the centre
-  double trigger_margin_fraction = 0.2;     // of the band width: act this far inside the band edges
-  double gain = 1.0;                        // fraction of the model step taken
-  double max_step_ratio = 2.0;              // at most x2 or /2 per command
-  double reverse_hold_s = 1.0;              // no direction reversal sooner than this
-  double prior_log_contrast = 2.0;          // ln(peak / threshold) for the first slope guess
-  double slope_learning = 0.5;              // weight of a new slope observation
-  double max_saturated_fraction = 0.9;      // above: nudge down
-  double min_peak_fraction = 0.5;           // below: nudge up
-  double nudge_ratio = 1.1;                 // size of a nudge
+  double low_area_px{};
+  double high_area_px{};
+  double centre_tolerance_fraction{};  // of the band width: "arrived" around the centre
+  double trigger_margin_fraction{};    // of the band width: act this far inside the band edges
+  double gain{};                       // fraction of the model step taken
+  double max_step_ratio{};             // largest exposure ratio (up or down) per command
+  double reverse_hold_s{};             // no direction reversal sooner than this
+  double prior_log_contrast{};         // ln(peak / threshold) for the first slope guess
+  double slope_learning{};             // weight of a new slope observation
+  double max_saturated_fraction{};     // above: nudge down
+  double min_peak_fraction{};          // below: nudge up
+  double nudge_ratio{};                // size of a nudge
+
+  bool operator==(const BandExposureSettings&) const = default;
 };
 
 class BandExposureController final : public ExposureController {
  public:
-  explicit BandExposureController(BandExposureSettings settings = {});
+  explicit BandExposureController(BandExposureSettings settings);
 
   std::string id() const override { return "band"; }
   double targetLowAreaPx() const override { return settings_.low_area_px; }

@@ -6,15 +6,18 @@
 
 namespace docksight::core {
 
+// Filled from the tracker's parameters (tracker_settings.cpp declares each one and its default).
 struct ReportExposureSettings final {
-  double low_area_px = 40.0;
-  double high_area_px = 70.0;
-  double step_fraction = 0.2;  // up: x (1 + step); down: x (1 - step)
+  double low_area_px{};
+  double high_area_px{};
+  double step_fraction{};  // up: x (1 + step); down: x (1 - step)
+
+  bool operator==(const ReportExposureSettings&) const = default;
 };
 
 class ReportExposureController final : public ExposureController {
  public:
-  explicit ReportExposureController(ReportExposureSettings settings = {});
+  explicit ReportExposureController(ReportExposureSettings settings);
 
   std::string id() const override { return "report"; }
   double targetLowAreaPx() const override { return settings_.low_area_px; }

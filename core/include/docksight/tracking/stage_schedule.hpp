@@ -1,6 +1,6 @@
 #pragma once
-// The tracker's stage schedule: live parameters of any component ("threshold", "gradient",
-// "fusion", "tracker", ...) changed from far to near as the docking approach progresses
+// The tracker's stage schedule: live parameters of any component (a detector, "fusion",
+// "tracker", ...) changed from far to near as the docking approach progresses
 // (ALGORITHMS section 5), driven by the tracked LED separation or by the estimated range.
 //
 // Configuration format (the "schedule" object of the configuration file):
@@ -26,8 +26,9 @@
 //   stages are interpolated linearly (integers rounded) so that a jittering separation does
 //   not flip parameters; booleans, strings and parameters named by one stage only switch at the
 //   boundary. The blend may not exceed the smallest gap between boundaries.
-// - An empty object ({}: no "schedule" in the file) means the default schedule; an explicit
-//   "stages": [] means no schedule.
+// - An empty object and an explicit "stages": [] both mean no schedule. A configuration file
+//   without "schedule" inherits the default configuration's (resources/config/default.json:
+//   the report's far-to-near guidance, ALGORITHMS section 5).
 #include <cstddef>
 #include <functional>
 #include <map>
@@ -74,17 +75,14 @@ struct StageSchedule final {
 Result<StageSchedule> stageScheduleFromJson(const QJsonObject& json, const std::string& context);
 QJsonObject stageScheduleToJson(const StageSchedule& schedule);
 
-// The report's far-to-near guidance (ALGORITHMS section 5), by tracked LED separation: far,
-// lower percentiles and minimum size, lower certainty, less erosion, gradient weighted up; near,
-// threshold preferred, more erosion, higher certainty and size, larger merge separation.
-StageSchedule defaultStageSchedule();
-
-// Checks every override of every stage against its owner's schema (`schema_for` returns
-// nullptr for an owner it does not know, which is an error). Interpolated values lie between
-// stage values, so checking the stage values suffices.
-Status validateScheduleAgainst(
-    const StageSchedule& schedule,
-    const std::function<const ParameterSchema*(const std::string& owner)>& schema_for,
-    const std::string& context);
+// Checks every override of every stage against its owner's schema and converts it to the
+// parameter's type: a whole number written for a double parameter becomes a double, so that it
+// blends continuously; integers blend rounded. `schema_for` returns nullptr for an owner it does
+// not know, which is an error unless `drop_unknown_owners` (a shipped default schedule, whose
+// stages for a component the pipeline lacks are dropped). Interpolated values lie between stage
+// values, so checking the stage values suffices.
+Result<StageSchedule> typedScheduleFor(
+    StageSchedule schedule, const std::function<const ParameterSchema*(const std::string& owner)>& schema_for,
+    const std::string& context, bool drop_unknown_owners = false);
 
 }  // namespace docksight::core

@@ -26,11 +26,12 @@ struct TrackedLed final {
   double persistedS(double now_s) const { return now_s - track.first_seen_s; }
 };
 
+// Filled from the tracker's parameters (tracker_settings.cpp declares each one and its default).
 struct AssociationSettings final {
-  double velocity_gain = 0.4;        // weight of a new velocity observation, 0..1
-  double confirmed_coast_s = 1.0;    // a confirmed track missed for longer is dropped
-  double tentative_coast_s = 0.3;    // a tentative track missed for longer is dropped
-  std::size_t max_tracks = 32;       // bound on tracks (confirmed + tentative)
+  double velocity_gain{};      // weight of a new velocity observation, 0..1
+  double confirmed_coast_s{};  // a confirmed track missed for longer is dropped
+  double tentative_coast_s{};  // a tentative track missed for longer is dropped
+  std::size_t max_tracks{};    // bound on tracks (confirmed + tentative)
 };
 
 // One frame's association, with the gates the tracker's state asks for.
@@ -48,6 +49,8 @@ struct AssociationStep final {
 
 class TrackAssociator final {
  public:
+  explicit TrackAssociator(AssociationSettings settings) : settings_(settings) {}
+
   void setSettings(const AssociationSettings& settings) { settings_ = settings; }
   const AssociationSettings& settings() const { return settings_; }
 

@@ -61,7 +61,7 @@ struct TrackerOutput final {
   double blob_area_px = 0.0;                          // largest tracked blob (controller input)
   double min_certainty = 0.0;                         // in force this frame (for new tracks)
   std::vector<std::string> events;                    // transitions with reasons, this frame
-  // Parameter overrides by owner ("threshold", "gradient", "fusion", ...) and name, from the
+  // Parameter overrides by owner (a detector, "fusion", ...) and name, from the
   // stage schedule, to apply before the next frame. An owner appears only on the frames its
   // overrides change (and on the first frame); its set then replaces that owner's previous
   // overrides in full (an empty set: back to the configured values). The tracker applies its
@@ -80,8 +80,8 @@ class Tracker final {
   // Validated values, live; names not given keep their current values. All or nothing.
   Status setParameters(const ParameterSet& parameters);
   // Checks the structure and the "tracker" overrides (other owners are the pipeline's to check,
-  // e.g. with validateScheduleAgainst). Starts with defaultStageSchedule(); an empty schedule
-  // turns scheduling off.
+  // e.g. with typedScheduleFor). Starts with no schedule; an empty schedule turns scheduling
+  // off.
   Status setSchedule(StageSchedule schedule);
   TrackerOutput update(const TrackerInput& input);
   void reset();                                       // back to Initializing
@@ -121,8 +121,7 @@ class Tracker final {
   StageSchedule schedule_;
   TrackerSettings settings_;
   std::unique_ptr<ExposureController> controller_;
-  std::string controller_signature_;
-  TrackAssociator associator_;
+  TrackAssociator associator_{AssociationSettings{}};  // given settings_.association before each use
   std::optional<int> watched_track_id_;
 
   TrackerState state_ = TrackerState::Initializing;
