@@ -40,7 +40,7 @@ if(DOCKSIGHT_SANITIZE)
 endif()
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 if(DOCKSIGHT_UI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets Charts)

@@ -1,5 +1,5 @@
 # libdocksight_core: types, formats, plugin registry and the per-frame algorithms.
-# Qt Core, OpenCV (core, imgproc, imgcodecs, calib3d, videoio) and Eigen; no widgets, no VTK.
+# Qt Core, OpenCV (core, imgproc, imgcodecs) and Eigen; no widgets, no VTK.
 add_library(docksight_core SHARED
   src/camera_model.cpp
   src/config.cpp
@@ -18,8 +18,15 @@ add_library(docksight_core SHARED
   src/io/sequence.cpp
   src/io/truth_csv.cpp
   src/io/results_csv.cpp
+  src/pipeline/detection_stage.cpp
+  src/pipeline/filter_stage.cpp
+  src/pipeline/identification_stage.cpp
+  src/pipeline/parameter_owner_table.cpp
   src/pipeline/pipeline.cpp
+  src/pipeline/pipeline_create.cpp
   src/pipeline/pipeline_runner.cpp
+  src/pipeline/pipeline_settings.cpp
+  src/pipeline/solver_stage.cpp
   include/docksight/pipeline/pipeline_runner.hpp
 )
 add_library(docksight::core ALIAS docksight_core)
@@ -29,7 +36,7 @@ target_include_directories(docksight_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_include_directories(docksight_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(docksight_core PUBLIC
   Qt6::Core
-  opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_videoio
+  opencv_core opencv_imgproc opencv_imgcodecs
   Eigen3::Eigen)
 target_compile_definitions(docksight_core
   PRIVATE DOCKSIGHT_SOURCE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"

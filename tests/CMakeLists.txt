@@ -5,6 +5,7 @@ function(docksight_add_qtest name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBRARIES;LABELS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE docksight::core Qt6::Test ${ARG_LIBRARIES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/fixtures)
   target_compile_definitions(${name} PRIVATE
     DOCKSIGHT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     DOCKSIGHT_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"

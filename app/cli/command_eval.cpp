@@ -10,7 +10,7 @@
 #include <QJsonObject>
 
 #include "commands.hpp"
-#include "docksight/cli_options.hpp"
+#include "docksight/parameter_owners.hpp"
 #include "docksight/io/json_file.hpp"
 #include "docksight/pose/pose_error_statistics.hpp"
 #include "pipeline_setup.hpp"
@@ -130,7 +130,8 @@ int runEvalCommand(const QStringList& arguments) {
   QCommandLineParser parser;
   parser.setApplicationDescription(
       "Run the pipeline on a sequence directory with truth.csv and score it as the report's Table 1.\n"
-      "Frames are evaluated on their own (pipeline mode single_frame) unless --tracking is given.");
+      "Frames are evaluated on their own (pipeline mode single_frame, as process --single-frame) unless --tracking\n"
+      "is given.");
   parser.addHelpOption();
   addPipelineRunOptions(parser);
   parser.addOption({"json", "Write the figures as JSON to this file.", "file"});
@@ -141,25 +142,26 @@ int runEvalCommand(const QStringList& arguments) {
     std::fprintf(stderr, "eval: --input DIR (a sequence directory with truth.csv) is required\n");
     return 2;
   }
-  auto configuration = core::configurationFrom(parser);
-  if (!configuration) {
-    std::fprintf(stderr, "eval: %s\n", configuration.error().c_str());
+  if (parser.isSet("tracking") && parser.isSet("single-frame")) {
+    std::fprintf(stderr, "eval: --tracking and --single-frame exclude each other\n");
     return 2;
   }
-  if (!parser.isSet("tracking") && !configuration->parameters["pipeline"].contains("mode"))
-    configuration->parameters["pipeline"].insert("mode", "single_frame");
   bool radius_ok = false;
   const double radius_px = parser.value("match-radius-px").toDouble(&radius_ok);
   if (!radius_ok || !(radius_px > 0.0)) {
     std::fprintf(stderr, "eval: --match-radius-px must be a positive number\n");
     return 2;
   }
-  auto session = buildPipeline(configuration.value());
-  if (!session) {
-    std::fprintf(stderr, "eval: %s\n", session.error().c_str());
-    return 1;
+  // Single frame unless asked to track, or unless the configuration chose the mode itself.
+  auto setup = setUpPipeline(parser, [&parser](core::Configuration& configuration) {
+    QJsonObject& pipeline = configuration.parameters[std::string(core::kPipelineOwner)];
+    if (!parser.isSet("tracking") && !pipeline.contains("mode")) pipeline.insert("mode", "single_frame");
+  });
+  if (!setup.session) {
+    std::fprintf(stderr, "eval: %s\n", setup.error.c_str());
+    return setup.exit_code;
   }
-  core::Pipeline& pipeline = *session->pipeline;
+  core::Pipeline& pipeline = *setup.session->pipeline;
   if (!pipeline.sourceCapabilities().ground_truth) {
     std::fprintf(stderr, "eval: %s has no truth.csv\n", qPrintable(parser.value("input")));
     return 1;
@@ -190,7 +192,8 @@ int runEvalCommand(const QStringList& arguments) {
   const double fps = elapsed_s > 0.0 ? static_cast<double>(processed) / elapsed_s : 0.0;
 
   std::printf("eval: %lld frames of %s, solver %s, %s\n", processed, qPrintable(parser.value("input")),
-              pipeline.solverId().c_str(), parser.isSet("tracking") ? "tracking" : "single frame");
+              pipeline.solverId().c_str(),
+              pipeline.mode() == core::PipelineMode::SingleFrame ? "single frame" : "tracking");
   printTable(statistics);
   const QJsonObject detection_json = detection.toJson();
   std::printf("Detection: recall %.3f (any fused detection), %.3f (identified); false reported per frame %.3f; "

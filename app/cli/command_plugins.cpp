@@ -20,6 +20,12 @@ QJsonObject schemaEntry(const core::ParameterSpec& spec) {
   if (spec.min) entry.insert("min", *spec.min);
   if (spec.max) entry.insert("max", *spec.max);
   if (!spec.unit.empty()) entry.insert("unit", QString::fromStdString(spec.unit));
+  if (!spec.help.empty()) entry.insert("help", QString::fromStdString(spec.help));
+  if (!spec.choices.empty()) {
+    QJsonArray choices;
+    for (const auto& choice : spec.choices) choices.append(QString::fromStdString(choice));
+    entry.insert("choices", choices);
+  }
   return entry;
 }
 
@@ -49,7 +55,8 @@ int runPluginsCommand(const QStringList& arguments) {
                                 {"api_version", info.api_version},
                                 {"description", QString::fromStdString(info.description)},
                                 {"path", QString::fromStdString(info.path)},
-                                {"parameters", parameters}});
+                                {"parameters", parameters},
+                                {"hints", core::pluginHintsToJson(info.hints)}});
     }
     QJsonArray rejected;
     for (const auto& r : registry.rejected())

@@ -5,7 +5,6 @@
 #include <QCommandLineParser>
 
 #include "commands.hpp"
-#include "docksight/cli_options.hpp"
 #include "docksight/detection/detections_csv.hpp"
 #include "docksight/io/results_csv.hpp"
 #include "docksight/io/sequence.hpp"
@@ -17,7 +16,7 @@ int runProcessCommand(const QStringList& arguments) {
   QCommandLineParser parser;
   parser.setApplicationDescription(
       "Run the pipeline and write one results row per frame.\n"
-      "  docksight-cli process --input DIR --out results.csv [--config FILE]\n"
+      "  docksight-cli process --input DIR --out results.csv [--config FILE] [--single-frame]\n"
       "  docksight-cli process --source simulator --scenario NAME [--seed N] --out results.csv --truth-out truth.csv");
   parser.addHelpOption();
   addPipelineRunOptions(parser);
@@ -34,17 +33,12 @@ int runProcessCommand(const QStringList& arguments) {
     std::fprintf(stderr, "process: give --input DIR or --source simulator --scenario NAME\n");
     return 2;
   }
-  auto configuration = core::configurationFrom(parser);
-  if (!configuration) {
-    std::fprintf(stderr, "process: %s\n", configuration.error().c_str());
-    return 2;
+  auto setup = setUpPipeline(parser);
+  if (!setup.session) {
+    std::fprintf(stderr, "process: %s\n", setup.error.c_str());
+    return setup.exit_code;
   }
-  auto session = buildPipeline(configuration.value());
-  if (!session) {
-    std::fprintf(stderr, "process: %s\n", session.error().c_str());
-    return 1;
-  }
-  core::Pipeline& pipeline = *session->pipeline;
+  core::Pipeline& pipeline = *setup.session->pipeline;
 
   auto results = core::ResultsCsvWriter::create(parser.value("out").toStdString());
   if (!results) {

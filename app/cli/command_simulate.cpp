@@ -6,8 +6,8 @@
 #include <QCommandLineParser>
 
 #include "commands.hpp"
+#include "docksight/config.hpp"
 #include "docksight/io/model_files.hpp"
-#include "docksight/plugin_registry.hpp"
 #include "docksight/simulator/simulation_run.hpp"
 
 namespace docksight::cli {
@@ -35,8 +35,8 @@ int runSimulateCommand(const QStringList& arguments) {
   parser.addOption({"exposure-us", "Fixed exposure in microseconds (default: per-frame automatic).", "us"});
   parser.addOption({"gain-db", "Gain in dB (default 0).", "db", "0"});
   parser.addOption({"depth-m", "Camera depth in metres (default: the scenario's own).", "m"});
-  parser.addOption({"camera", "camera.json (default: resources/models/camera-696x520.json).", "file"});
-  parser.addOption({"uuv", "uuv.json (default: resources/models/iver2-5led.json).", "file"});
+  parser.addOption({"camera", "camera.json (default: the default configuration's default_models.camera).", "file"});
+  parser.addOption({"uuv", "uuv.json (default: the default configuration's default_models.uuv).", "file"});
   parser.process(arguments);
 
   if (!parser.isSet("out")) {
@@ -65,10 +65,19 @@ int runSimulateCommand(const QStringList& arguments) {
   if (parser.isSet("exposure-us")) options.exposure_us = exposure_us;
   if (parser.isSet("depth-m")) options.scenario_options.depth_m = depth_m;
 
-  const std::string resources = core::defaultResourceDirectory();
+  // The models the default configuration names, unless the options name others.
+  auto defaults = core::loadDefaultConfiguration();
+  if (!defaults) {
+    std::fprintf(stderr, "simulate: the default configuration: %s\n", defaults.error().c_str());
+    return 1;
+  }
   const std::string camera_path =
-      parser.isSet("camera") ? parser.value("camera").toStdString() : resources + "/models/camera-696x520.json";
-  const std::string uuv_path = parser.isSet("uuv") ? parser.value("uuv").toStdString() : resources + "/models/iver2-5led.json";
+      parser.isSet("camera") ? parser.value("camera").toStdString() : defaults->default_camera_path;
+  const std::string uuv_path = parser.isSet("uuv") ? parser.value("uuv").toStdString() : defaults->default_uuv_path;
+  if (camera_path.empty() || uuv_path.empty()) {
+    std::fputs("simulate: give --camera and --uuv (the default configuration names no default models)\n", stderr);
+    return 2;
+  }
   auto camera = core::loadCameraModel(camera_path);
   if (!camera) {
     std::fprintf(stderr, "simulate: %s\n", camera.error().c_str());

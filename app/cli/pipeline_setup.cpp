@@ -3,31 +3,63 @@
 #include <cstdio>
 
 #include "docksight/cli_options.hpp"
+#include "docksight/parameter_owners.hpp"
 #include "docksight/units.hpp"
 
 namespace docksight::cli {
 
 void addPipelineRunOptions(QCommandLineParser& parser) {
   core::addPipelineOptions(parser);
+  parser.addOption({"single-frame",
+                    "Solve every frame on its own: no tracker, no stage schedule, no prior pose, no warm start "
+                    "(pipeline mode single_frame)."});
   parser.addOption({"frames", "Process at most this many frames (0: all).", "n", "0"});
   parser.addOption({"detections-out", "Write every fused detection of every frame to this CSV.", "file"});
 }
 
-core::Result<PipelineSession> buildPipeline(const core::Configuration& configuration) {
-  PipelineSession session;
+std::unique_ptr<core::PluginRegistry> loadPlugins() {
   core::PluginContext context;
   context.resource_dir = core::defaultResourceDirectory();
   context.log = [](core::LogLevel level, const std::string& message) {
     if (level >= core::LogLevel::Warning) std::fprintf(stderr, "%s\n", message.c_str());
   };
-  session.registry = std::make_unique<core::PluginRegistry>(context);
-  session.registry->loadDirectory(core::PluginRegistry::defaultPluginDirectory());
-  for (const auto& rejected : session.registry->rejected())
+  auto registry = std::make_unique<core::PluginRegistry>(context);
+  registry->loadDirectory(core::PluginRegistry::defaultPluginDirectory());
+  for (const auto& rejected : registry->rejected())
     std::fprintf(stderr, "warning: plugin %s rejected: %s\n", rejected.path.c_str(), rejected.reason.c_str());
-  auto pipeline = core::Pipeline::create(*session.registry, configuration);
-  if (!pipeline) return pipeline.status();
+  return registry;
+}
+
+core::Result<core::Configuration> runConfigurationFrom(const QCommandLineParser& parser,
+                                                       const core::PluginRegistry& registry) {
+  auto configuration = core::configurationFrom(parser, registry);
+  if (!configuration) return configuration.status();
+  if (parser.isSet("single-frame"))
+    configuration->parameters[std::string(core::kPipelineOwner)].insert("mode", "single_frame");
+  return configuration;
+}
+
+PipelineSetup setUpPipeline(const QCommandLineParser& parser,
+                            const std::function<void(core::Configuration&)>& adjust) {
+  PipelineSetup setup;
+  PipelineSession session;
+  session.registry = loadPlugins();
+  auto configuration = runConfigurationFrom(parser, *session.registry);
+  if (!configuration) {
+    setup.exit_code = 2;
+    setup.error = configuration.error();
+    return setup;
+  }
+  if (adjust) adjust(configuration.value());
+  auto pipeline = core::Pipeline::create(*session.registry, configuration.value());
+  if (!pipeline) {
+    setup.exit_code = 1;
+    setup.error = pipeline.error();
+    return setup;
+  }
   session.pipeline = std::move(pipeline).value();
-  return session;
+  setup.session = std::move(session);
+  return setup;
 }
 
 std::string summaryLine(const core::FrameResult& result) {

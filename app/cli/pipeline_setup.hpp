@@ -1,7 +1,9 @@
 #pragma once
 // What the pipeline commands (process, eval) share: the option set, turning options into a
 // configuration, building the pipeline, and a per-second summary line.
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <QCommandLineParser>
@@ -14,16 +16,31 @@
 
 namespace docksight::cli {
 
-// The shared pipeline options (core::addPipelineOptions), --frames and --detections-out; the
-// configuration they describe comes from core::configurationFrom.
+// The shared pipeline options (core::addPipelineOptions), --single-frame, --frames and
+// --detections-out.
 void addPipelineRunOptions(QCommandLineParser& parser);
+
+// The plugins of the installed plugin directory; rejected ones are reported on stderr.
+std::unique_ptr<core::PluginRegistry> loadPlugins();
+
+// The configuration the options describe (core::configurationFrom), with --single-frame.
+core::Result<core::Configuration> runConfigurationFrom(const QCommandLineParser& parser,
+                                                       const core::PluginRegistry& registry);
 
 struct PipelineSession {
   std::unique_ptr<core::PluginRegistry> registry;
   std::unique_ptr<core::Pipeline> pipeline;
 };
 
-core::Result<PipelineSession> buildPipeline(const core::Configuration& configuration);
+// Loads the plugins, resolves the options into a configuration and builds its pipeline. The
+// exit code on failure: 2 for bad options, 1 for a pipeline that cannot be built.
+struct PipelineSetup {
+  std::optional<PipelineSession> session;
+  int exit_code = 0;
+  std::string error;
+};
+PipelineSetup setUpPipeline(const QCommandLineParser& parser,
+                            const std::function<void(core::Configuration&)>& adjust = {});
 
 // "t=12.0 s  Tracking  5 LEDs  range 7.41 m  bearing -1.2  elevation 0.4  roll .. exposure .."
 std::string summaryLine(const core::FrameResult& result);

@@ -1,10 +1,18 @@
 #include "docksight/cli_options.hpp"
 
 #include <algorithm>
+#include <filesystem>
+
+#include <QJsonValue>
+
+#include "docksight/plugin_registry.hpp"
 
 namespace docksight::core {
 
 namespace {
+
+// The source options that set a parameter of the same name on sources whose hints list it.
+constexpr const char* kSourceShortcuts[] = {"scenario", "seed"};
 
 bool isPluginId(const QString& text) {
   if (text.isEmpty()) return false;
@@ -13,18 +21,48 @@ bool isPluginId(const QString& text) {
   return true;
 }
 
+std::string joined(const std::vector<std::string>& items) {
+  std::string text;
+  for (const auto& item : items) text += (text.empty() ? "" : ", ") + item;
+  return text.empty() ? "none" : text;
+}
+
+// The option's text as the JSON value the parameter's type reads.
+Result<QJsonValue> shortcutValue(const ParameterSpec& spec, const QString& text, const std::string& option) {
+  switch (spec.type) {
+    case ParameterType::Int: {
+      bool ok = false;
+      const qlonglong value = text.toLongLong(&ok);
+      if (!ok) return Status::error(option + " '" + text.toStdString() + "' must be a whole number");
+      return QJsonValue(value);
+    }
+    case ParameterType::Double: {
+      bool ok = false;
+      const double value = text.toDouble(&ok);
+      if (!ok) return Status::error(option + " '" + text.toStdString() + "' must be a number");
+      return QJsonValue(value);
+    }
+    case ParameterType::Bool:
+      if (text == QLatin1String("true") || text == QLatin1String("false")) return QJsonValue(text == QLatin1String("true"));
+      return Status::error(option + " '" + text.toStdString() + "' must be true or false");
+    case ParameterType::String:
+    case ParameterType::Choice: return QJsonValue(text);
+  }
+  return Status::error(option + ": the parameter has an unknown type");
+}
+
 }  // namespace
 
 void addPipelineOptions(QCommandLineParser& parser) {
   parser.addOption({"config", "Configuration file (JSON): plugins per role and parameters.", "file"});
-  parser.addOption({"source", "Frame source plugin id (default: the configuration's, else simulator).", "id"});
-  parser.addOption({"detectors", "Detector plugin ids, comma separated (e.g. threshold,gradient).", "ids"});
+  parser.addOption({"source", "Frame source plugin id (default: the configuration's).", "id"});
+  parser.addOption({"detectors", "Detector plugin ids, comma separated (docksight-cli plugins lists them).", "ids"});
   parser.addOption({"identifier", "LED identifier plugin id.", "id"});
   parser.addOption({"solver", "Pose solver plugin id.", "id"});
   parser.addOption({"filter", "Pose filter plugin id, or none.", "id"});
-  parser.addOption({"input", "Sequence directory to play (selects the sequence source).", "dir"});
-  parser.addOption({"scenario", "Simulator scenario (docking, docking-5ma, barge, static).", "name"});
-  parser.addOption({"seed", "Simulator random seed.", "n"});
+  parser.addOption({"input", "A recording to play (e.g. a sequence directory): selects the source that opens it.", "path"});
+  parser.addOption({"scenario", "Scenario of a source that has scenarios (a simulated one).", "name"});
+  parser.addOption({"seed", "Random seed of a source that has one (a simulated one).", "n"});
 }
 
 Result<PipelineOverrides> pipelineOverridesFrom(const QCommandLineParser& parser) {
@@ -57,28 +95,70 @@ Result<PipelineOverrides> pipelineOverridesFrom(const QCommandLineParser& parser
   return overrides;
 }
 
-Result<Configuration> configurationFrom(const QCommandLineParser& parser) {
+Result<std::string> sourceForInput(const PluginRegistry& registry, const std::string& path,
+                                   const std::optional<std::string>& requested) {
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) return Status::error("--input " + path + ": no such file or directory");
+  const bool is_directory = std::filesystem::is_directory(path, error);
+  std::vector<std::string> takers;   // every source opened from a path
+  std::vector<std::string> fitting;  // those that open this kind of path
+  for (const PluginInfo* info : registry.ofKind(PluginKind::Source)) {
+    if (info->hints.input_parameter.empty()) continue;
+    takers.push_back(info->id);
+    if ((info->hints.input_kind == "directory") == is_directory) fitting.push_back(info->id);
+  }
+  if (requested) {
+    if (std::find(takers.begin(), takers.end(), *requested) == takers.end())
+      return Status::error("--input cannot be combined with --source " + *requested +
+                           ", which is not opened from a path (sources that are: " + joined(takers) + ")");
+    return *requested;
+  }
+  if (fitting.size() == 1) return fitting.front();
+  if (fitting.empty())
+    return Status::error("--input " + path + ": no source opens a " + (is_directory ? "directory" : "file") +
+                         " (sources opened from a path: " + joined(takers) + ")");
+  return Status::error("--input " + path + ": several sources open it (" + joined(fitting) + "); choose one with --source");
+}
+
+Result<Configuration> configurationFrom(const QCommandLineParser& parser, const PluginRegistry& registry,
+                                        const std::vector<std::string>& extra_defaults) {
   auto overrides = pipelineOverridesFrom(parser);
   if (!overrides) return overrides.status();
+  overrides->extra_defaults = extra_defaults;
+  std::string input_source;
   if (parser.isSet("input")) {
-    if (overrides->source && *overrides->source != "sequence")
-      return Status::error("--input selects the sequence source; it cannot be combined with --source " +
-                           *overrides->source);
-    overrides->source = "sequence";
+    auto source = sourceForInput(registry, parser.value("input").toStdString(), overrides->source);
+    if (!source) return source.status();
+    input_source = source.value();
+    overrides->source = input_source;
   }
   auto configuration = resolveConfiguration(overrides.value());
   if (!configuration) return configuration.status();
-  if (parser.isSet("input")) configuration->parameters["sequence"].insert("path", parser.value("input"));
-  if (parser.isSet("scenario") || parser.isSet("seed")) {
-    if (configuration->source != "simulator")
-      return Status::error("--scenario and --seed apply to the simulator source only");
-    if (parser.isSet("scenario")) configuration->parameters["simulator"].insert("scenario", parser.value("scenario"));
-    if (parser.isSet("seed")) {
-      bool ok = false;
-      const qlonglong seed = parser.value("seed").toLongLong(&ok);
-      if (!ok || seed < 0) return Status::error("--seed must be a whole number >= 0");
-      configuration->parameters["simulator"].insert("seed", seed);
+  if (!input_source.empty()) {
+    const PluginInfo* info = registry.find(PluginKind::Source, input_source);
+    configuration->parameters[input_source].insert(QString::fromStdString(info->hints.input_parameter),
+                                                   parser.value("input"));
+  }
+  const PluginInfo* source = registry.find(PluginKind::Source, configuration->source);
+  for (const char* shortcut : kSourceShortcuts) {
+    if (!parser.isSet(shortcut)) continue;
+    const std::string option = std::string("--") + shortcut;
+    const bool takes = source && std::find(source->hints.command_line.begin(), source->hints.command_line.end(),
+                                           shortcut) != source->hints.command_line.end();
+    if (!takes) {
+      std::vector<std::string> takers;
+      for (const PluginInfo* info : registry.ofKind(PluginKind::Source)) {
+        const auto& names = info->hints.command_line;
+        if (std::find(names.begin(), names.end(), shortcut) != names.end()) takers.push_back(info->id);
+      }
+      return Status::error(option + " applies to sources that take it (" + joined(takers) + "), not to '" +
+                           configuration->source + "'");
     }
+    const ParameterSpec* spec = findSpec(source->schema, shortcut);
+    if (!spec) return Status::error(option + ": source '" + source->id + "' has no such parameter");
+    auto value = shortcutValue(*spec, parser.value(shortcut), option);
+    if (!value) return value.status();
+    configuration->parameters[source->id].insert(QString::fromLatin1(shortcut), value.value());
   }
   return configuration;
 }

@@ -6,6 +6,7 @@
 #include <QJsonArray>
 
 #include "docksight/io/json_file.hpp"
+#include "docksight/parameter_owners.hpp"
 #include "docksight/plugin_registry.hpp"
 
 namespace docksight::core {
@@ -14,45 +15,85 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Parameter owners that are pipeline components rather than plugins; they check their own
-// values when the pipeline is built.
-const std::vector<std::string>& componentOwners() {
-  static const std::vector<std::string> owners{"tracker", "fusion", "pipeline"};
-  return owners;
-}
-
-bool isComponentOwner(const std::string& owner) {
-  const auto& owners = componentOwners();
-  return std::find(owners.begin(), owners.end(), owner) != owners.end();
-}
-
 std::string resolvePath(const std::string& path, const std::string& base_directory) {
   if (path.empty() || fs::path(path).is_absolute() || base_directory.empty()) return path;
   return (fs::path(base_directory) / path).lexically_normal().string();
 }
 
+// Values of `layer` merged into `into`, owner by owner and name by name.
+void mergeParameters(std::map<std::string, QJsonObject>& into, const std::map<std::string, QJsonObject>& layer) {
+  for (const auto& [owner, values] : layer) {
+    QJsonObject& target = into[owner];
+    for (auto it = values.begin(); it != values.end(); ++it) target.insert(it.key(), it.value());
+  }
+}
+
+Result<std::map<std::string, QJsonObject>> parametersFrom(const JsonFields& fields) {
+  std::map<std::string, QJsonObject> parameters;
+  if (!fields.has("parameters")) return parameters;
+  const QJsonValue value = fields.value("parameters");
+  if (!value.isObject()) return fields.fieldError("parameters", "must be an object of owner: {name: value}");
+  const QJsonObject owners = value.toObject();
+  for (auto it = owners.begin(); it != owners.end(); ++it) {
+    if (!it.value().isObject())
+      return Status::error(fields.context() + ": parameters." + it.key().toStdString() + " must be an object");
+    parameters[it.key().toStdString()] = it.value().toObject();
+  }
+  return parameters;
+}
+
+Status readDefaultModels(const JsonFields& fields, const std::string& base_directory, Configuration& configuration) {
+  if (!fields.has("default_models")) return Status::ok();
+  const QJsonValue value = fields.value("default_models");
+  if (!value.isObject()) return fields.fieldError("default_models", "must be an object {\"camera\": ..., \"uuv\": ...}");
+  JsonFields models(value.toObject(), fields.context() + ": default_models");
+  if (auto s = models.rejectUnknownKeys({"camera", "uuv"}); !s) return s;
+  for (auto [key, target] : {std::pair{"camera", &configuration.default_camera_path},
+                             {"uuv", &configuration.default_uuv_path}}) {
+    auto path = models.optionalString(key, *target);
+    if (!path) return path.status();
+    *target = models.has(key) ? resolvePath(path.value(), base_directory) : path.value();
+  }
+  return Status::ok();
+}
+
 }  // namespace
 
+std::vector<std::string> Configuration::pluginIds() const {
+  std::vector<std::string> ids;
+  if (!source.empty()) ids.push_back(source);
+  ids.insert(ids.end(), detectors.begin(), detectors.end());
+  if (!identifier.empty()) ids.push_back(identifier);
+  if (!solver.empty()) ids.push_back(solver);
+  if (hasFilter()) ids.push_back(filter);
+  return ids;
+}
+
 Result<Configuration> configurationFromJson(const QJsonObject& json, const std::string& context,
-                                            const std::string& base_directory) {
+                                            const std::string& base_directory, Configuration base,
+                                            ConfigurationLayer layer) {
   JsonFields fields(json, context);
   if (auto s = fields.rejectUnknownKeys({"source", "detectors", "identifier", "solver", "filter", "camera", "uuv",
-                                         "parameters", "schedule"});
+                                         "default_models", "parameters", "schedule"});
       !s)
     return s;
-  Configuration configuration;
+  Configuration configuration = std::move(base);
   for (auto [key, target] : {std::pair{"source", &configuration.source}, {"identifier", &configuration.identifier},
-                             {"solver", &configuration.solver}, {"filter", &configuration.filter},
-                             {"camera", &configuration.camera_path}, {"uuv", &configuration.uuv_path}}) {
+                             {"solver", &configuration.solver}, {"filter", &configuration.filter}}) {
     auto value = fields.optionalString(key, *target);
     if (!value) return value.status();
     *target = value.value();
   }
-  if (configuration.source.empty()) return fields.fieldError("source", "must name a source plugin");
-  if (configuration.solver.empty()) return fields.fieldError("solver", "must name a solver plugin");
-  if (configuration.filter.empty()) configuration.filter = "none";
-  configuration.camera_path = resolvePath(configuration.camera_path, base_directory);
-  configuration.uuv_path = resolvePath(configuration.uuv_path, base_directory);
+  if (fields.has("source") && configuration.source.empty()) return fields.fieldError("source", "must name a source plugin");
+  if (fields.has("solver") && configuration.solver.empty()) return fields.fieldError("solver", "must name a solver plugin");
+  if (fields.has("filter") && configuration.filter.empty()) configuration.filter = "none";
+  for (auto [key, target] : {std::pair{"camera", &configuration.camera_path}, {"uuv", &configuration.uuv_path}}) {
+    if (!fields.has(key)) continue;
+    auto value = fields.requiredString(key);
+    if (!value) return value.status();
+    *target = resolvePath(value.value(), base_directory);
+  }
+  if (auto s = readDefaultModels(fields, base_directory, configuration); !s) return s;
   if (fields.has("detectors")) {
     const QJsonValue detectors = fields.value("detectors");
     if (!detectors.isArray() || detectors.toArray().isEmpty())
@@ -63,19 +104,14 @@ Result<Configuration> configurationFromJson(const QJsonObject& json, const std::
       configuration.detectors.push_back(id.toString().toStdString());
     }
   }
-  if (fields.has("parameters")) {
-    const QJsonValue parameters = fields.value("parameters");
-    if (!parameters.isObject()) return fields.fieldError("parameters", "must be an object of owner: {name: value}");
-    const QJsonObject owners = parameters.toObject();
-    for (auto it = owners.begin(); it != owners.end(); ++it) {
-      if (!it.value().isObject())
-        return Status::error(context + ": parameters." + it.key().toStdString() + " must be an object");
-      configuration.parameters[it.key().toStdString()] = it.value().toObject();
-    }
-  }
+  auto parameters = parametersFrom(fields);
+  if (!parameters) return parameters.status();
+  mergeParameters(layer == ConfigurationLayer::User ? configuration.parameters : configuration.default_parameters,
+                  parameters.value());
   if (fields.has("schedule")) {
     if (!fields.value("schedule").isObject()) return fields.fieldError("schedule", "must be an object");
     configuration.schedule = fields.value("schedule").toObject();
+    configuration.schedule_from_defaults = layer == ConfigurationLayer::Defaults;
   }
   return configuration;
 }
@@ -83,43 +119,82 @@ Result<Configuration> configurationFromJson(const QJsonObject& json, const std::
 QJsonObject configurationToJson(const Configuration& configuration) {
   QJsonArray detectors;
   for (const auto& id : configuration.detectors) detectors.append(QString::fromStdString(id));
+  // The defaults in force for the pipeline's owners are written out too, so that the file
+  // alone reproduces the run; those for owners it does not have are not.
+  std::vector<std::string> owners = configuration.pluginIds();
+  for (std::string_view owner : kCoreParameterOwners) owners.emplace_back(owner);
+  std::map<std::string, QJsonObject> values;
+  for (const auto& [owner, defaults] : configuration.default_parameters)
+    if (std::find(owners.begin(), owners.end(), owner) != owners.end()) values[owner] = defaults;
+  mergeParameters(values, configuration.parameters);
   QJsonObject parameters;
-  for (const auto& [owner, values] : configuration.parameters) parameters.insert(QString::fromStdString(owner), values);
-  QJsonObject json{{"source", QString::fromStdString(configuration.source)},
-                   {"detectors", detectors},
-                   {"solver", QString::fromStdString(configuration.solver)},
-                   {"filter", QString::fromStdString(configuration.filter)},
+  for (const auto& [owner, owner_values] : values) parameters.insert(QString::fromStdString(owner), owner_values);
+  QJsonObject json{{"filter", QString::fromStdString(configuration.hasFilter() ? configuration.filter : "none")},
                    {"parameters", parameters}};
+  if (!configuration.source.empty()) json.insert("source", QString::fromStdString(configuration.source));
+  if (!configuration.detectors.empty()) json.insert("detectors", detectors);
+  if (!configuration.solver.empty()) json.insert("solver", QString::fromStdString(configuration.solver));
   if (!configuration.identifier.empty()) json.insert("identifier", QString::fromStdString(configuration.identifier));
   if (!configuration.camera_path.empty()) json.insert("camera", QString::fromStdString(configuration.camera_path));
   if (!configuration.uuv_path.empty()) json.insert("uuv", QString::fromStdString(configuration.uuv_path));
-  if (!configuration.schedule.isEmpty()) json.insert("schedule", configuration.schedule);
+  QJsonObject models;
+  if (!configuration.default_camera_path.empty())
+    models.insert("camera", QString::fromStdString(configuration.default_camera_path));
+  if (!configuration.default_uuv_path.empty()) models.insert("uuv", QString::fromStdString(configuration.default_uuv_path));
+  if (!models.isEmpty()) json.insert("default_models", models);
+  // An empty schedule is written as such, or the file would inherit default.json's on reload.
+  json.insert("schedule", configuration.schedule.isEmpty() ? QJsonObject{{"stages", QJsonArray{}}} : configuration.schedule);
   return json;
 }
 
-Result<Configuration> loadConfiguration(const std::string& path) {
+Result<Configuration> loadConfiguration(const std::string& path, Configuration base, ConfigurationLayer layer) {
   auto json = readJsonObject(path);
   if (!json) return json.status();
-  return configurationFromJson(json.value(), path, fs::absolute(path).parent_path().string());
+  return configurationFromJson(json.value(), path, fs::absolute(path).parent_path().string(), std::move(base), layer);
 }
 
 Status saveConfiguration(const std::string& path, const Configuration& configuration) {
   return writeJsonAtomically(path, configurationToJson(configuration));
 }
 
-Result<Configuration> resolveConfiguration(const PipelineOverrides& overrides) {
-  Configuration configuration;
-  if (overrides.config_path) {
-    auto loaded = loadConfiguration(*overrides.config_path);
-    if (!loaded) return loaded.status();
-    configuration = std::move(loaded).value();
+std::string defaultConfigurationPath() { return defaultResourceDirectory() + "/config/default.json"; }
+
+Result<Configuration> loadDefaultConfiguration(const std::vector<std::string>& extra) {
+  auto configuration = loadConfiguration(defaultConfigurationPath(), {}, ConfigurationLayer::Defaults);
+  for (const auto& path : extra) {
+    if (!configuration) break;
+    configuration = loadConfiguration(path, std::move(configuration).value(), ConfigurationLayer::Defaults);
   }
-  if (overrides.source) configuration.source = *overrides.source;
-  if (overrides.detectors) configuration.detectors = *overrides.detectors;
-  if (overrides.identifier) configuration.identifier = *overrides.identifier;
-  if (overrides.solver) configuration.solver = *overrides.solver;
-  if (overrides.filter) configuration.filter = *overrides.filter;
   return configuration;
+}
+
+Result<Configuration> resolveConfiguration(const PipelineOverrides& overrides) {
+  auto configuration = loadDefaultConfiguration(overrides.extra_defaults);
+  if (!configuration) return Status::error("the default configuration: " + configuration.error());
+  if (overrides.config_path) {
+    configuration = loadConfiguration(*overrides.config_path, std::move(configuration).value());
+    if (!configuration) return configuration.status();
+  }
+  if (overrides.source) configuration->source = *overrides.source;
+  if (overrides.detectors) configuration->detectors = *overrides.detectors;
+  if (overrides.identifier) configuration->identifier = *overrides.identifier;
+  if (overrides.solver) configuration->solver = *overrides.solver;
+  if (overrides.filter) configuration->filter = *overrides.filter;
+  return configuration;
+}
+
+Result<ParameterSet> ownerValues(const Configuration& configuration, const std::string& owner,
+                                 const ParameterSchema& schema) {
+  ParameterSet values = defaults(schema);
+  for (const auto* layer : {&configuration.default_parameters, &configuration.parameters}) {
+    const auto it = layer->find(owner);
+    if (it == layer->end()) continue;
+    auto parsed = parametersFromJson(schema, it->second,
+                                     (layer == &configuration.parameters ? "parameters." : "default parameters.") + owner);
+    if (!parsed) return parsed.status();
+    values.merge(parsed.value());
+  }
+  return values;
 }
 
 Status validateAgainst(const Configuration& configuration, const PluginRegistry& registry) {
@@ -130,21 +205,33 @@ Status validateAgainst(const Configuration& configuration, const PluginRegistry&
     return Status::error("no " + toString(kind) + " plugin '" + id + "' (available: " +
                          (available.empty() ? "none" : available) + ")");
   };
+  if (configuration.source.empty()) return Status::error("the configuration names no source");
+  if (configuration.solver.empty()) return Status::error("the configuration names no solver");
   if (auto s = require(PluginKind::Source, configuration.source); !s) return s;
   for (const auto& id : configuration.detectors)
     if (auto s = require(PluginKind::Detector, id); !s) return s;
   if (!configuration.identifier.empty())
     if (auto s = require(PluginKind::Identifier, configuration.identifier); !s) return s;
   if (auto s = require(PluginKind::Solver, configuration.solver); !s) return s;
-  if (configuration.filter != "none")
+  if (configuration.hasFilter())
     if (auto s = require(PluginKind::Filter, configuration.filter); !s) return s;
+  const auto plugin = [&registry](const std::string& id) -> const PluginInfo* {
+    for (const auto& info : registry.plugins())
+      if (info.id == id) return &info;
+    return nullptr;
+  };
   for (const auto& [owner, values] : configuration.parameters) {
-    if (isComponentOwner(owner)) continue;
-    const PluginInfo* info = nullptr;
-    for (const auto& plugin : registry.plugins())
-      if (plugin.id == owner) info = &plugin;
+    if (isCoreParameterOwner(owner)) continue;
+    const PluginInfo* info = plugin(owner);
     if (!info) return Status::error("parameters for '" + owner + "': no plugin or component of that name");
     auto checked = parametersFromJson(info->schema, values, "parameters." + owner);
+    if (!checked) return checked.status();
+  }
+  // Defaults for plugins a registry lacks are skipped; those for plugins it has must still fit.
+  for (const auto& [owner, values] : configuration.default_parameters) {
+    const PluginInfo* info = isCoreParameterOwner(owner) ? nullptr : plugin(owner);
+    if (!info) continue;
+    auto checked = parametersFromJson(info->schema, values, "default parameters." + owner);
     if (!checked) return checked.status();
   }
   return Status::ok();

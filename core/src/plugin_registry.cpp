@@ -4,6 +4,7 @@
 #include <cctype>
 #include <filesystem>
 
+#include <QJsonArray>
 #include <QJsonObject>
 #include <QPluginLoader>
 
@@ -37,6 +38,78 @@ bool isVersionText(const std::string& text) {
     }
   }
   return parts == 2 && digits > 0;
+}
+
+bool isColourText(const QString& text) {
+  if (text.size() != 7 || text[0] != QLatin1Char('#')) return false;
+  for (qsizetype i = 1; i < text.size(); ++i)
+    if (!std::isxdigit(static_cast<unsigned char>(text[i].toLatin1()))) return false;
+  return true;
+}
+
+// A parameter the hints refer to must exist with a type that fits.
+Status requireParameter(const ParameterSchema& schema, const std::string& name, std::initializer_list<ParameterType> types,
+                        const std::string& what) {
+  const ParameterSpec* spec = findSpec(schema, name);
+  if (!spec) return Status::error(what + " names '" + name + "', which is not one of the plugin's parameters");
+  for (ParameterType type : types)
+    if (spec->type == type) return Status::ok();
+  return Status::error(what + " names '" + name + "', a " + toString(spec->type) + " parameter");
+}
+
+Result<PluginHints> hintsFromJson(const QJsonValue& json, PluginKind kind, const ParameterSchema& schema) {
+  PluginHints hints;
+  if (json.isUndefined()) return hints;
+  if (!json.isObject()) return Status::error("must be an object");
+  const QJsonObject object = json.toObject();
+  const bool source = kind == PluginKind::Source;
+  for (auto it = object.begin(); it != object.end(); ++it) {
+    const QString key = it.key();
+    const QJsonValue value = it.value();
+    const std::string field = "'" + key.toStdString() + "'";
+    const bool source_only = key == QLatin1String("live") || key == QLatin1String("input") ||
+                             key == QLatin1String("command_line") || key == QLatin1String("menu_choices");
+    if (source_only && !source) return Status::error(field + " applies to source plugins only");
+    if (key == QLatin1String("label")) {
+      if (!value.isString() || value.toString().isEmpty()) return Status::error(field + " must be a non-empty string");
+      hints.label = value.toString().toStdString();
+    } else if (key == QLatin1String("colour")) {
+      if (kind != PluginKind::Detector) return Status::error(field + " applies to detector plugins only");
+      if (!value.isString() || !isColourText(value.toString())) return Status::error(field + " must be \"#rrggbb\"");
+      hints.colour = value.toString().toStdString();
+    } else if (key == QLatin1String("live")) {
+      if (!value.isBool()) return Status::error(field + " must be true or false");
+      hints.live = value.toBool();
+    } else if (key == QLatin1String("input")) {
+      const QJsonObject input = value.toObject();
+      const QString input_kind = input.value(QLatin1String("kind")).toString();
+      if (!value.isObject() || input.size() != 2 || !input.value(QLatin1String("parameter")).isString() ||
+          (input_kind != QLatin1String("directory") && input_kind != QLatin1String("file")))
+        return Status::error(field + " must be {\"parameter\": NAME, \"kind\": \"directory\" or \"file\"}");
+      hints.input_parameter = input.value(QLatin1String("parameter")).toString().toStdString();
+      hints.input_kind = input_kind.toStdString();
+      if (auto s = requireParameter(schema, hints.input_parameter, {ParameterType::String}, field); !s) return s;
+    } else if (key == QLatin1String("command_line")) {
+      if (!value.isArray()) return Status::error(field + " must be an array of parameter names");
+      for (const auto& name : value.toArray()) {
+        if (!name.isString()) return Status::error(field + " must be an array of parameter names");
+        hints.command_line.push_back(name.toString().toStdString());
+        if (auto s = requireParameter(schema, hints.command_line.back(),
+                                      {ParameterType::Bool, ParameterType::Int, ParameterType::Double,
+                                       ParameterType::String, ParameterType::Choice},
+                                      field);
+            !s)
+          return s;
+      }
+    } else if (key == QLatin1String("menu_choices")) {
+      if (!value.isString()) return Status::error(field + " must name a choice parameter");
+      hints.menu_choices = value.toString().toStdString();
+      if (auto s = requireParameter(schema, hints.menu_choices, {ParameterType::Choice}, field); !s) return s;
+    } else {
+      return Status::error("unknown key " + field + " (label, colour, live, input, command_line, menu_choices)");
+    }
+  }
+  return hints;
 }
 
 }  // namespace
@@ -76,7 +149,7 @@ Result<PluginInfo> pluginInfoFromMetadata(const QJsonObject& qt_metadata, const 
   if (!meta_value.isObject() || meta_value.toObject().isEmpty())
     return Status::error("the plugin has no DockSight metadata (Q_PLUGIN_METADATA without FILE)");
   const QJsonObject meta = meta_value.toObject();
-  static const QStringList known{"id", "kind", "version", "api_version", "description", "parameters"};
+  static const QStringList known{"id", "kind", "version", "api_version", "description", "parameters", "hints"};
   for (auto it = meta.begin(); it != meta.end(); ++it)
     if (!known.contains(it.key())) return Status::error("metadata has unknown key '" + it.key().toStdString() + "'");
 
@@ -106,7 +179,27 @@ Result<PluginInfo> pluginInfoFromMetadata(const QJsonObject& qt_metadata, const 
   auto schema = schemaFromJson(meta.value(QLatin1String("parameters")));
   if (!schema) return Status::error("metadata " + schema.error());
   info.schema = std::move(schema).value();
+  auto hints = hintsFromJson(meta.value(QLatin1String("hints")), info.kind, info.schema);
+  if (!hints) return Status::error("metadata 'hints': " + hints.error());
+  info.hints = std::move(hints).value();
   return info;
+}
+
+QJsonObject pluginHintsToJson(const PluginHints& hints) {
+  QJsonObject json;
+  if (!hints.label.empty()) json.insert("label", QString::fromStdString(hints.label));
+  if (!hints.colour.empty()) json.insert("colour", QString::fromStdString(hints.colour));
+  if (hints.live) json.insert("live", true);
+  if (!hints.input_parameter.empty())
+    json.insert("input", QJsonObject{{"parameter", QString::fromStdString(hints.input_parameter)},
+                                     {"kind", QString::fromStdString(hints.input_kind)}});
+  if (!hints.command_line.empty()) {
+    QJsonArray names;
+    for (const auto& name : hints.command_line) names.append(QString::fromStdString(name));
+    json.insert("command_line", names);
+  }
+  if (!hints.menu_choices.empty()) json.insert("menu_choices", QString::fromStdString(hints.menu_choices));
+  return json;
 }
 
 PluginRegistry::PluginRegistry(PluginContext context) : context_(std::move(context)) {}
@@ -164,6 +257,12 @@ void PluginRegistry::loadDirectory(const std::string& directory) {
 const PluginInfo* PluginRegistry::find(PluginKind kind, const std::string& id) const {
   for (const auto& info : plugins_)
     if (info.kind == kind && info.id == id) return &info;
+  return nullptr;
+}
+
+const PluginInfo* PluginRegistry::findAny(const std::string& id) const {
+  for (const auto& info : plugins_)
+    if (info.id == id) return &info;
   return nullptr;
 }
 

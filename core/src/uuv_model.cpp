@@ -36,6 +36,14 @@ std::optional<std::size_t> UuvModel::indexOf(const std::string& led_id) const {
   return std::nullopt;
 }
 
+std::size_t UuvModel::homingLedIndex() const {
+  if (const auto named = indexOf(homing_led_id); named && !homing_led_id.empty()) return *named;
+  std::size_t forward = 0;
+  for (std::size_t i = 1; i < leds.size(); ++i)
+    if (leds[i].position_m.x() > leds[forward].position_m.x()) forward = i;
+  return forward;
+}
+
 std::optional<std::string> UuvModel::validate() const {
   if (leds.empty()) return "the model has no LEDs";
   std::set<std::string> ids;
@@ -48,6 +56,7 @@ std::optional<std::string> UuvModel::validate() const {
     for (char bit : led.flash_code)
       if (bit != '0' && bit != '1') return "LED '" + led.id + "' flash code must contain only 0 and 1";
   }
+  if (!homing_led_id.empty() && !indexOf(homing_led_id)) return "homing_led '" + homing_led_id + "' is not one of the LEDs";
   if (!(hull.length_m >= 0.0 && std::isfinite(hull.length_m))) return "hull length must be >= 0";
   if (!(hull.radius_m >= 0.0 && std::isfinite(hull.radius_m))) return "hull radius must be >= 0";
   return std::nullopt;

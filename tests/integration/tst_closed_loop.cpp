@@ -9,6 +9,7 @@
 #include "docksight/plugin_registry.hpp"
 #include "docksight/tracking/tracker.hpp"
 #include "scripted_simulator_source.hpp"
+#include "shipped_configuration.hpp"
 
 using namespace docksight::core;
 using docksight::fixtures::ScriptedSimulatorSource;
@@ -38,9 +39,10 @@ Run runClosedLoop(const RunOptions& options) {
   if (!camera || !uuv || !scenario) qFatal("closed-loop fixture: models or scenario failed to load");
 
   PipelineComponents components;
-  components.source = std::make_unique<ScriptedSimulatorSource>(camera.value(), uuv.value(), std::move(scenario).value(),
-                                                                options.scenario_options.seed, options.script);
-  components.source_id = "scripted-simulator";
+  components.source = {"scripted-simulator",
+                       std::make_unique<ScriptedSimulatorSource>(camera.value(), uuv.value(), std::move(scenario).value(),
+                                                                 options.scenario_options.seed, options.script),
+                       {}};
   for (const char* id : {"threshold", "gradient"}) {
     auto detector = registry.createDetector(id);
     if (!detector) qFatal("closed-loop fixture: %s", detector.error().c_str());
@@ -48,12 +50,11 @@ Run runClosedLoop(const RunOptions& options) {
   }
   auto solver = registry.createSolver("watt-lsq");
   if (!solver) qFatal("closed-loop fixture: %s", solver.error().c_str());
-  components.solver = std::move(solver).value();
-  components.solver_id = "watt-lsq";
-  components.solver_schema = registry.find(PluginKind::Solver, "watt-lsq")->schema;
+  components.solver = {"watt-lsq", std::move(solver).value(), registry.find(PluginKind::Solver, "watt-lsq")->schema};
   components.camera = camera.value();
   components.uuv = uuv.value();
-  Configuration configuration;
+  // The shipped defaults (stage schedule, tracker settings), the case's tracker values over them.
+  Configuration configuration = docksight::fixtures::shippedConfiguration();
   configuration.parameters["tracker"] = options.tracker;
   auto pipeline = Pipeline::fromComponents(std::move(components), configuration);
   if (!pipeline) qFatal("closed-loop fixture: %s", pipeline.error().c_str());

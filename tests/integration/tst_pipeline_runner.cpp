@@ -13,6 +13,7 @@
 #include "docksight/pipeline/pipeline_runner.hpp"
 #include "docksight/plugin_registry.hpp"
 #include "scripted_simulator_source.hpp"
+#include "shipped_configuration.hpp"
 
 using namespace docksight::core;
 
@@ -29,7 +30,8 @@ class TestPipelineRunner final : public QObject {
 void TestPipelineRunner::sourceParametersChangeWhileRunning() {
   PluginRegistry registry(PluginContext{DOCKSIGHT_RESOURCE_DIR, {}});
   registry.loadDirectory(PluginRegistry::defaultPluginDirectory());
-  Configuration configuration;
+  // The shipped defaults with one detector: the default schedule keeps the stages it can apply.
+  Configuration configuration = docksight::fixtures::shippedConfiguration();
   configuration.detectors = {"threshold"};
   configuration.parameters["simulator"] = QJsonObject{{"scenario", "static"}, {"frames", 400}};
   auto pipeline = Pipeline::create(registry, configuration);
@@ -79,9 +81,10 @@ void TestPipelineRunner::runsToTheEndAndKeepsEveryEvent() {
     }
   };
   PipelineComponents components;
-  components.source = std::make_unique<docksight::fixtures::ScriptedSimulatorSource>(
-      camera.value(), uuv.value(), std::move(scenario).value(), options.seed, lockstep);
-  components.source_id = "scripted-simulator";
+  components.source = {"scripted-simulator",
+                       std::make_unique<docksight::fixtures::ScriptedSimulatorSource>(
+                           camera.value(), uuv.value(), std::move(scenario).value(), options.seed, lockstep),
+                       {}};
   for (const char* id : {"threshold", "gradient"}) {
     auto detector = registry.createDetector(id);
     QVERIFY2(detector, detector.isOk() ? "" : detector.error().c_str());
@@ -89,7 +92,7 @@ void TestPipelineRunner::runsToTheEndAndKeepsEveryEvent() {
   }
   components.camera = camera.value();
   components.uuv = uuv.value();
-  auto pipeline = Pipeline::fromComponents(std::move(components), Configuration{});
+  auto pipeline = Pipeline::fromComponents(std::move(components), docksight::fixtures::shippedConfiguration());
   QVERIFY2(pipeline, pipeline.isOk() ? "" : pipeline.error().c_str());
 
   PipelineRunner runner(std::move(pipeline).value());

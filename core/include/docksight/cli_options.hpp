@@ -1,9 +1,15 @@
 #pragma once
 // The options every pipeline command of docksight-cli and the console share:
 // --config FILE --detectors ID[,ID] --identifier ID --solver ID --filter ID|none --source ID,
-// and the source shortcuts --input DIR (the sequence source on DIR), --scenario NAME and
-// --seed N (the simulator's parameters of those names). Defined once here so that every
-// command spells and checks them the same way.
+// and the source shortcuts: --input PATH (the source whose metadata hints it is opened from a
+// path of that kind, e.g. a sequence directory) and --scenario NAME, --seed N (the parameters
+// of those names of a source whose hints list them). Defined once here so that every command
+// spells and checks them the same way; which plugin takes a shortcut is read from the
+// registry, never written here.
+#include <optional>
+#include <string>
+#include <vector>
+
 #include <QCommandLineParser>
 
 #include "docksight/config.hpp"
@@ -11,11 +17,19 @@
 
 namespace docksight::core {
 
+class PluginRegistry;
+
 void addPipelineOptions(QCommandLineParser& parser);
 // After parser.process()/parse(): the overrides given, or why they are malformed.
 Result<PipelineOverrides> pipelineOverridesFrom(const QCommandLineParser& parser);
-// The configuration the options describe: the file (or the defaults), the role overrides,
-// then the source shortcuts.
-Result<Configuration> configurationFrom(const QCommandLineParser& parser);
+// The configuration the options describe: the defaults (default.json, then `extra_defaults`),
+// the file, the role overrides, then the source shortcuts.
+Result<Configuration> configurationFrom(const QCommandLineParser& parser, const PluginRegistry& registry,
+                                        const std::vector<std::string>& extra_defaults = {});
+
+// The source plugin that opens `path` (a directory or a file, by its input hint); `requested`
+// (from --source), when given, must be one of them.
+Result<std::string> sourceForInput(const PluginRegistry& registry, const std::string& path,
+                                   const std::optional<std::string>& requested);
 
 }  // namespace docksight::core

@@ -39,6 +39,8 @@ struct FrameResult final {
   std::vector<LedIdentity> identities;
 
   TrackerState state = TrackerState::Initializing;
+  // Solved on its own (pipeline mode single_frame): no tracker ran, `state` means nothing.
+  bool single_frame = false;
   std::vector<std::string> events;     // state transitions and warnings, with reasons
 
   std::optional<PoseSolution> measurement;  // the solver's pose for this frame

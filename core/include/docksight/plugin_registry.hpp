@@ -26,6 +26,29 @@ std::optional<PluginKind> pluginKindFromString(const std::string& text);
 // The Qt interface id a plugin of this kind must declare.
 std::string interfaceIdFor(PluginKind kind);
 
+// What a host needs to know of a plugin to present it, from the metadata's "hints" object, so
+// that the console and the command line never name a plugin id:
+//   "label": "Simulator"                       any kind: the name menus show (default: the id)
+//   "colour": "#40ff40"                        detector: the overlay colour of its detections
+//   "live": true                               source: frames come at a device's pace (a camera,
+//                                              the simulator) rather than from files
+//   "input": {"parameter": "path", "kind": "directory"}
+//                                              source: opened from a path of that kind ("directory"
+//                                              or "file"): --input PATH and File > Open set it
+//   "command_line": ["scenario", "seed"]       source: parameters with a command-line option of
+//                                              the same name (--scenario, --seed)
+//   "menu_choices": "scenario"                 source: the Source menu offers each choice of this
+//                                              choice parameter
+struct PluginHints final {
+  std::string label;
+  std::string colour;  // "#rrggbb"; empty: the host's own
+  bool live = false;
+  std::string input_parameter;  // empty: not opened from a path
+  std::string input_kind;       // "directory" or "file"
+  std::vector<std::string> command_line;
+  std::string menu_choices;
+};
+
 struct PluginInfo final {
   std::string id;
   PluginKind kind = PluginKind::Source;
@@ -33,13 +56,20 @@ struct PluginInfo final {
   int api_version = 0;
   std::string description;
   ParameterSchema schema;
+  PluginHints hints;
   std::string path;
+
+  // hints.label, or the id.
+  std::string label() const { return hints.label.empty() ? id : hints.label; }
 };
 
 struct RejectedPlugin final {
   std::string path;
   std::string reason;
 };
+
+// The hints as the metadata spells them (only those given).
+QJsonObject pluginHintsToJson(const PluginHints& hints);
 
 // Checks a plugin's Qt metadata (the object QPluginLoader::metaData() returns: IID and
 // MetaData) and returns what it declares, or why it is unusable.
@@ -62,6 +92,8 @@ class PluginRegistry final {
   const std::vector<PluginInfo>& plugins() const { return plugins_; }
   const std::vector<RejectedPlugin>& rejected() const { return rejected_; }
   const PluginInfo* find(PluginKind kind, const std::string& id) const;
+  // The plugin of any kind with this id (ids are unique per kind; parameter owners across kinds).
+  const PluginInfo* findAny(const std::string& id) const;
   std::vector<const PluginInfo*> ofKind(PluginKind kind) const;
   const PluginContext& context() const { return context_; }
 

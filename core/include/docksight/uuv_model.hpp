@@ -36,8 +36,13 @@ struct UuvModel final {
   std::string name;
   std::vector<Led> leds;
   Hull hull;
+  // The LED homing steers on (report section 3.5: keep the nose LED centred) when only its
+  // direction is known; empty: the most forward LED (largest body x).
+  std::string homing_led_id;
 
   std::optional<std::size_t> indexOf(const std::string& led_id) const;
+  // Index of the homing LED; 0 for a model without LEDs (which validate() refuses).
+  std::size_t homingLedIndex() const;
   // Empty when the model is usable, otherwise the reason it is not.
   std::optional<std::string> validate() const;
 };

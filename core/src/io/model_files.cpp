@@ -114,8 +114,11 @@ Status saveCameraModel(const std::string& path, const CameraModel& camera) {
 
 Result<UuvModel> uuvModelFromJson(const QJsonObject& json, const std::string& context) {
   JsonFields fields(json, context);
-  if (auto s = fields.rejectUnknownKeys({"name", "leds", "hull"}); !s) return s;
+  if (auto s = fields.rejectUnknownKeys({"name", "leds", "hull", "homing_led"}); !s) return s;
   UuvModel uuv;
+  auto homing = fields.optionalString("homing_led", "");
+  if (!homing) return homing.status();
+  uuv.homing_led_id = homing.value();
   auto name = fields.optionalString("name", "");
   if (!name) return name.status();
   uuv.name = name.value();
@@ -183,9 +186,11 @@ QJsonObject uuvModelToJson(const UuvModel& uuv) {
       object.insert("direction", toArray({led.direction.x(), led.direction.y(), led.direction.z()}));
     leds.append(object);
   }
-  return QJsonObject{{"name", QString::fromStdString(uuv.name)},
-                     {"leds", leds},
-                     {"hull", QJsonObject{{"length_m", uuv.hull.length_m}, {"radius_m", uuv.hull.radius_m}}}};
+  QJsonObject json{{"name", QString::fromStdString(uuv.name)},
+                   {"leds", leds},
+                   {"hull", QJsonObject{{"length_m", uuv.hull.length_m}, {"radius_m", uuv.hull.radius_m}}}};
+  if (!uuv.homing_led_id.empty()) json.insert("homing_led", QString::fromStdString(uuv.homing_led_id));
+  return json;
 }
 
 Result<UuvModel> loadUuvModel(const std::string& path) {

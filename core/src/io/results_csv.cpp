@@ -50,7 +50,7 @@ Status ResultsCsvWriter::write(const FrameResult& result) {
   std::vector<std::string> row{
       std::to_string(result.sequence),
       number(static_cast<double>(result.timestamp_ns) * 1e-9, 6),
-      toString(result.state),
+      result.single_frame ? std::string("single_frame") : toString(result.state),
       std::to_string(result.identifiedLedCount()),
       number(pose ? pose->position_m.x() : kNan, 4),
       number(pose ? pose->position_m.y() : kNan, 4),

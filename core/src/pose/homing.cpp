@@ -8,9 +8,11 @@ namespace docksight::core {
 Result<PoseSolution> solveHoming(const CameraModel& camera, const UuvModel& uuv, const PoseObservations& obs,
                                  const std::string& preferred_led_id, const std::string& solver_id) {
   if (obs.size() == 0) return Status::error(solver_id + ": no identified LED, not even for homing");
+  const std::optional<std::size_t> preferred =
+      preferred_led_id.empty() ? std::optional<std::size_t>(uuv.homingLedIndex()) : uuv.indexOf(preferred_led_id);
   std::size_t chosen = 0;
   for (std::size_t i = 0; i < obs.size(); ++i)
-    if (obs.led_index[i] < uuv.leds.size() && uuv.leds[obs.led_index[i]].id == preferred_led_id) chosen = i;
+    if (preferred && obs.led_index[i] == *preferred) chosen = i;
   const auto ray = camera.unproject(obs.pixel[chosen]);
   if (!ray) return Status::error(solver_id + ": the homing LED's pixel cannot be unprojected");
   const Eigen::Vector3d d = ray->direction.normalized();

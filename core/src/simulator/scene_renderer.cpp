@@ -278,7 +278,6 @@ Result<Frame> SceneRenderer::render(const RenderRequest& request) {
   frame.timestamp_ns = request.timestamp_ns;
   frame.exposure_us = request.exposure_us;
   frame.gain_db = request.gain_db;
-  frame.camera_id = "simulator";
   frame.significant_bits = conditions.analogue_interlaced ? 8 : conditions.bit_depth;
   frame.truth = std::make_shared<const GroundTruth>(groundTruth(request));
   return frame;

@@ -160,7 +160,7 @@ std::optional<std::string> StageSchedule::validate() const {
 }
 
 Result<StageSchedule> stageScheduleFromJson(const QJsonObject& json, const std::string& context) {
-  if (json.isEmpty()) return defaultStageSchedule();
+  if (json.isEmpty()) return StageSchedule{};
   static const std::set<QString> known{QStringLiteral("by"), QStringLiteral("blend"), QStringLiteral("stages")};
   for (auto it = json.begin(); it != json.end(); ++it) {
     if (known.count(it.key()) == 0) {
@@ -213,7 +213,7 @@ Result<StageSchedule> stageScheduleFromJson(const QJsonObject& json, const std::
       const std::string field = stage_field + ".parameters." + key;
       const auto dot = key.find('.');
       if (dot == std::string::npos || dot == 0 || dot + 1 == key.size()) {
-        return fieldError(context, field, "key must be \"<owner>.<name>\", e.g. \"threshold.percentile\"");
+        return fieldError(context, field, "key must be \"<owner>.<name>\", e.g. \"fusion.separation_px\"");
       }
       const std::string owner = key.substr(0, dot);
       const std::string name = key.substr(dot + 1);
@@ -273,76 +273,35 @@ QJsonObject stageScheduleToJson(const StageSchedule& schedule) {
   return json;
 }
 
-StageSchedule defaultStageSchedule() {
-  // Separations are the largest distance between tracked LEDs. For the Iver2 surrogate (fin
-  // span 0.4 m) at 956 px focal length, 40 px is about 9.5 m and 100 px about 3.8 m.
-  StageSchedule schedule;
-  schedule.by = ScheduleVariable::SeparationPx;
-  schedule.blend = 10.0;
-
-  ScheduleStage far;
-  far.until = 40.0;
-  far.parameters["threshold"].set("percentile", 99.0);
-  far.parameters["threshold"].set("erode_px", std::int64_t{1});
-  far.parameters["threshold"].set("dilate_px", std::int64_t{1});
-  far.parameters["threshold"].set("min_area_px", std::int64_t{2});
-  far.parameters["gradient"].set("percentile", 99.0);
-  far.parameters["gradient"].set("weight", 1.0);
-  far.parameters["gradient"].set("erode_px", std::int64_t{1});
-  far.parameters["gradient"].set("dilate_px", std::int64_t{1});
-  far.parameters["fusion"].set("separation_px", 4.0);
-  far.parameters["tracker"].set("min_certainty", 0.2);
-
-  ScheduleStage middle;
-  middle.until = 100.0;
-  middle.parameters["threshold"].set("percentile", 99.9);
-  middle.parameters["threshold"].set("erode_px", std::int64_t{2});
-  middle.parameters["threshold"].set("dilate_px", std::int64_t{2});
-  middle.parameters["threshold"].set("min_area_px", std::int64_t{5});
-  middle.parameters["gradient"].set("percentile", 99.0);
-  middle.parameters["gradient"].set("weight", 0.6);
-  middle.parameters["gradient"].set("erode_px", std::int64_t{2});
-  middle.parameters["gradient"].set("dilate_px", std::int64_t{2});
-  middle.parameters["fusion"].set("separation_px", 6.0);
-  middle.parameters["tracker"].set("min_certainty", 0.35);
-
-  ScheduleStage near;
-  near.parameters["threshold"].set("percentile", 99.99);
-  near.parameters["threshold"].set("erode_px", std::int64_t{3});
-  near.parameters["threshold"].set("dilate_px", std::int64_t{3});
-  near.parameters["threshold"].set("min_area_px", std::int64_t{10});
-  near.parameters["gradient"].set("percentile", 99.5);
-  near.parameters["gradient"].set("weight", 0.2);
-  near.parameters["gradient"].set("erode_px", std::int64_t{3});
-  near.parameters["gradient"].set("dilate_px", std::int64_t{3});
-  near.parameters["fusion"].set("separation_px", 10.0);
-  near.parameters["tracker"].set("min_certainty", 0.5);
-
-  schedule.stages = {far, middle, near};
-  return schedule;
-}
-
-Status validateScheduleAgainst(
-    const StageSchedule& schedule,
-    const std::function<const ParameterSchema*(const std::string& owner)>& schema_for,
-    const std::string& context) {
+Result<StageSchedule> typedScheduleFor(
+    StageSchedule schedule, const std::function<const ParameterSchema*(const std::string& owner)>& schema_for,
+    const std::string& context, bool drop_unknown_owners) {
   for (std::size_t i = 0; i < schedule.stages.size(); ++i) {
-    for (const auto& [owner, set] : schedule.stages[i].parameters) {
-      const ParameterSchema* schema = schema_for ? schema_for(owner) : nullptr;
-      const std::string field_prefix = "stages[" + std::to_string(i) + "].parameters." + owner + ".";
+    auto& parameters = schedule.stages[i].parameters;
+    for (auto owner = parameters.begin(); owner != parameters.end();) {
+      const ParameterSchema* schema = schema_for ? schema_for(owner->first) : nullptr;
+      const std::string field_prefix = "stages[" + std::to_string(i) + "].parameters." + owner->first;
       if (schema == nullptr) {
-        return fieldError(context, field_prefix.substr(0, field_prefix.size() - 1),
-                          "no component \"" + owner + "\" takes parameters here");
+        if (drop_unknown_owners) {
+          owner = parameters.erase(owner);
+          continue;
+        }
+        return fieldError(context, field_prefix, "no component \"" + owner->first + "\" takes parameters here");
       }
-      for (const auto& [name, value] : set.values()) {
+      ParameterSet typed;
+      for (const auto& [name, value] : owner->second.values()) {
         const ParameterSpec* spec = findSpec(*schema, name);
-        if (spec == nullptr) return fieldError(context, field_prefix + name, "\"" + owner + "\" has no such parameter");
-        const auto checked = validateValue(*spec, value);
-        if (!checked) return fieldError(context, field_prefix + name, checked.error());
+        if (spec == nullptr)
+          return fieldError(context, field_prefix + "." + name, "\"" + owner->first + "\" has no such parameter");
+        auto checked = validateValue(*spec, value);
+        if (!checked) return fieldError(context, field_prefix + "." + name, checked.error());
+        typed.set(name, std::move(checked).value());
       }
+      owner->second = std::move(typed);
+      ++owner;
     }
   }
-  return Status::ok();
+  return schedule;
 }
 
 }  // namespace docksight::core

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "docksight/parameter_owners.hpp"
 #include "docksight/tracking/band_exposure_controller.hpp"
 #include "docksight/tracking/report_exposure_controller.hpp"
 #include "docksight/tracking/roi_builder.hpp"
@@ -33,14 +34,9 @@ bool usable(const Detection& detection) {
          std::isfinite(detection.certainty);
 }
 
-std::string controllerSignature(const TrackerSettings& s) {
-  std::ostringstream stream;
-  stream << std::setprecision(17) << static_cast<int>(s.exposure_controller) << ' ' << s.report.low_area_px << ' '
-         << s.report.high_area_px << ' ' << s.report.step_fraction << ' ' << s.band.centre_tolerance_fraction << ' '
-         << s.band.gain << ' ' << s.band.max_step_ratio << ' ' << s.band.reverse_hold_s << ' '
-         << s.band.prior_log_contrast << ' ' << s.band.slope_learning << ' ' << s.band.max_saturated_fraction << ' '
-         << s.band.min_peak_fraction << ' ' << s.band.nudge_ratio;
-  return stream.str();
+// The controller is rebuilt (and forgets what it learned) only when its own settings change.
+bool sameController(const TrackerSettings& a, const TrackerSettings& b) {
+  return a.exposure_controller == b.exposure_controller && a.report == b.report && a.band == b.band;
 }
 
 bool sameValues(const ParameterSet& a, const ParameterSet& b) { return a.values() == b.values(); }
@@ -61,7 +57,6 @@ struct Tracker::Step {
 Tracker::Tracker() {
   base_ = defaults(trackerSchema());
   (void)applySettings(base_, {});
-  (void)setSchedule(defaultStageSchedule());
 }
 
 Tracker::~Tracker() = default;
@@ -75,16 +70,15 @@ Status Tracker::applySettings(const ParameterSet& base, const ParameterSet& trac
   merged.merge(tracker_overrides);
   auto settings = trackerSettingsFrom(merged);
   if (!settings) return settings.status();
+  const bool rebuild = !controller_ || !sameController(settings.value(), settings_);
   settings_ = std::move(settings).value();
   tracker_overrides_ = tracker_overrides;
-  const std::string signature = controllerSignature(settings_);
-  if (!controller_ || signature != controller_signature_) {
+  if (rebuild) {
     if (settings_.exposure_controller == ExposureControllerKind::Band) {
       controller_ = std::make_unique<BandExposureController>(settings_.band);
     } else {
       controller_ = std::make_unique<ReportExposureController>(settings_.report);
     }
-    controller_signature_ = signature;
   }
   return Status::ok();
 }
@@ -103,7 +97,7 @@ Status Tracker::setSchedule(StageSchedule schedule) {
   if (const auto problem = schedule.validate()) return Status::error("schedule: " + *problem);
   const ParameterSchema schema = trackerSchema();
   for (std::size_t i = 0; i < schedule.stages.size(); ++i) {
-    auto owner = schedule.stages[i].parameters.find("tracker");
+    auto owner = schedule.stages[i].parameters.find(std::string(kTrackerOwner));
     if (owner == schedule.stages[i].parameters.end()) continue;
     ParameterSet converted;
     for (const auto& [name, value] : owner->second.values()) {
@@ -126,7 +120,7 @@ Status Tracker::setSchedule(StageSchedule schedule) {
   emitted_overrides_.clear();
   schedule_emitted_ = false;
   const auto overrides = schedule_value_ ? schedule_.evaluate(*schedule_value_) : schedule_.farthest();
-  const auto tracker = overrides.find("tracker");
+  const auto tracker = overrides.find(std::string(kTrackerOwner));
   return applySettings(base_, tracker != overrides.end() ? tracker->second : ParameterSet{});
 }
 
@@ -152,7 +146,7 @@ void Tracker::reset() {
   emitted_overrides_.clear();
   schedule_emitted_ = false;
   const auto far = schedule_.farthest();
-  const auto tracker = far.find("tracker");
+  const auto tracker = far.find(std::string(kTrackerOwner));
   (void)applySettings(base_, tracker != far.end() ? tracker->second : ParameterSet{});
 }
 
@@ -643,7 +637,7 @@ void Tracker::updateSchedule(Step& step) {
       schedule_value_ ? schedule_.evaluate(*schedule_value_) : schedule_.farthest();
 
   ParameterSet tracker;
-  if (const auto it = overrides.find("tracker"); it != overrides.end()) {
+  if (const auto it = overrides.find(std::string(kTrackerOwner)); it != overrides.end()) {
     tracker = it->second;
     overrides.erase(it);
   }

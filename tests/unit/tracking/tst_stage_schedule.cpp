@@ -1,5 +1,6 @@
 // Stage schedule: parsing (good and bad JSON, errors naming the field), stage lookup by
-// separation and by range, blending across boundaries, and the default schedule.
+// separation and by range, blending across boundaries, typing against the owners' schemas, and
+// the schedule the default configuration ships.
 #include <QtTest>
 
 #include <QJsonDocument>
@@ -8,6 +9,7 @@
 #include "docksight/io/json_file.hpp"
 #include "docksight/tracking/stage_schedule.hpp"
 #include "docksight/tracking/tracker.hpp"
+#include "shipped_configuration.hpp"
 
 using namespace docksight::core;
 
@@ -82,10 +84,12 @@ class TestStageSchedule final : public QObject {
     }
   }
 
-  void emptyMeansDefault() {
+  // The default schedule is the default configuration's; in the format itself an empty object
+  // is no schedule.
+  void emptyMeansNone() {
     const auto schedule = stageScheduleFromJson(QJsonObject{}, "test");
     QVERIFY(schedule.isOk());
-    QCOMPARE(schedule->stages.size(), defaultStageSchedule().stages.size());
+    QVERIFY(schedule->empty());
     const auto none = stageScheduleFromJson(parse(R"({"stages": []})"), "test");
     QVERIFY(none.isOk());
     QVERIFY(none->empty());
@@ -222,7 +226,7 @@ class TestStageSchedule final : public QObject {
   }
 
   void defaultScheduleFollowsTheReport() {
-    const StageSchedule schedule = defaultStageSchedule();
+    const StageSchedule schedule = docksight::fixtures::shippedSchedule();
     QVERIFY(!schedule.validate().has_value());
     QVERIFY(schedule.stages.size() >= 2);
     const auto& far = schedule.stages.front().parameters;
@@ -244,19 +248,19 @@ class TestStageSchedule final : public QObject {
     for (const char* id : {"threshold", "gradient"}) {
       const std::string path = std::string(DOCKSIGHT_RESOURCE_DIR) + "/../plugins/detectors/" + id + "/metadata.json";
       const auto metadata = readJsonObject(path);
-      if (!metadata) QSKIP(qPrintable(QString::fromStdString("detector metadata not readable: " + metadata.error())));
+      QVERIFY2(metadata.isOk(), metadata.isOk() ? "" : metadata.error().c_str());
       auto schema = schemaFromJson(metadata->value(QStringLiteral("parameters")));
       QVERIFY2(schema.isOk(), schema.error().c_str());
       schemas[id] = schema.value();
     }
-    schemas["fusion"] = fusionSchema();
+    schemas["fusion"] = fusionParameterBinder().schema();
     schemas["tracker"] = Tracker::schema();
     const auto lookup = [&](const std::string& owner) -> const ParameterSchema* {
       const auto it = schemas.find(owner);
       return it != schemas.end() ? &it->second : nullptr;
     };
-    const Status status = validateScheduleAgainst(defaultStageSchedule(), lookup, "default schedule");
-    QVERIFY2(status.isOk(), status.message().c_str());
+    const auto typed = typedScheduleFor(docksight::fixtures::shippedSchedule(), lookup, "default schedule");
+    QVERIFY2(typed.isOk(), typed.isOk() ? "" : typed.error().c_str());
   }
 
   void validatesAgainstSchemas() {
@@ -270,17 +274,58 @@ class TestStageSchedule final : public QObject {
         parse(R"({"by": "range_m", "stages": [{"until": 5, "parameters": {"threshold.percentile": 99}}, {"parameters": {"threshold.percentile": 99.9}}]})"),
         "test");
     QVERIFY(good.isOk());
-    QVERIFY(validateScheduleAgainst(good.value(), lookup, "test").isOk());
+    QVERIFY(typedScheduleFor(good.value(), lookup, "test").isOk());
     const auto out_of_range = stageScheduleFromJson(
         parse(R"({"by": "range_m", "stages": [{"parameters": {"threshold.percentile": 80}}]})"), "test");
     QVERIFY(out_of_range.isOk());
-    const Status range_status = validateScheduleAgainst(out_of_range.value(), lookup, "test");
+    const auto range_status = typedScheduleFor(out_of_range.value(), lookup, "test");
     QVERIFY(!range_status.isOk());
-    QVERIFY(range_status.message().find("threshold.percentile") != std::string::npos);
+    QVERIFY(range_status.error().find("threshold.percentile") != std::string::npos);
     const auto unknown = stageScheduleFromJson(
         parse(R"({"by": "range_m", "stages": [{"parameters": {"threshold.nope": 1, "other.x": 2}}]})"), "test");
     QVERIFY(unknown.isOk());
-    QVERIFY(!validateScheduleAgainst(unknown.value(), lookup, "test").isOk());
+    QVERIFY(!typedScheduleFor(unknown.value(), lookup, "test").isOk());
+  }
+
+  // A whole number written for a double parameter becomes a double, so that it blends
+  // continuously across a boundary instead of in whole steps.
+  void typingFollowsTheParameterType() {
+    const ParameterSchema fusion = fusionParameterBinder().schema();
+    const ParameterSchema threshold{ParameterSpec{.name = "erode_px", .type = ParameterType::Int, .default_value = std::int64_t{3},
+                                                  .min = 1.0, .max = 15.0, .unit = "px", .help = "", .choices = {}}};
+    const auto lookup = [&](const std::string& owner) -> const ParameterSchema* {
+      if (owner == "fusion") return &fusion;
+      return owner == "threshold" ? &threshold : nullptr;
+    };
+    const auto schedule = stageScheduleFromJson(parse(R"({"by": "separation_px", "blend": 10, "stages": [
+        {"until": 40, "parameters": {"fusion.separation_px": 4, "threshold.erode_px": 1}},
+        {"parameters": {"fusion.separation_px": 6, "threshold.erode_px": 2}}]})"), "test");
+    QVERIFY(schedule.isOk());
+    const auto typed = typedScheduleFor(schedule.value(), lookup, "test");
+    QVERIFY2(typed.isOk(), typed.isOk() ? "" : typed.error().c_str());
+    const auto at = typed->evaluate(41.0);  // 60 % of the way across the blend
+    QVERIFY(std::holds_alternative<double>(at.at("fusion").values().at("separation_px")));
+    QCOMPARE(at.at("fusion").getDouble("separation_px", 0.0), 5.2);
+    QVERIFY(std::holds_alternative<std::int64_t>(at.at("threshold").values().at("erode_px")));
+    QCOMPARE(at.at("threshold").getInt("erode_px", 0), std::int64_t{2});
+  }
+
+  // A shipped schedule may name a component the pipeline left out; a user's may not.
+  void unknownOwnersDroppedOnlyWhenAsked() {
+    const ParameterSchema fusion = fusionParameterBinder().schema();
+    const auto lookup = [&](const std::string& owner) -> const ParameterSchema* {
+      return owner == "fusion" ? &fusion : nullptr;
+    };
+    const auto schedule = stageScheduleFromJson(parse(R"({"by": "separation_px", "stages": [
+        {"parameters": {"fusion.separation_px": 4, "absent.percentile": 99}}]})"), "test");
+    QVERIFY(schedule.isOk());
+    const auto strict = typedScheduleFor(schedule.value(), lookup, "test");
+    QVERIFY(!strict.isOk());
+    QVERIFY(strict.error().find("absent") != std::string::npos);
+    const auto lenient = typedScheduleFor(schedule.value(), lookup, "test", true);
+    QVERIFY(lenient.isOk());
+    QCOMPARE(lenient->stages[0].parameters.size(), std::size_t{1});
+    QVERIFY(lenient->stages[0].parameters.count("fusion") == 1);
   }
 };
 

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "docksight/tracking/tracker.hpp"
+#include "shipped_configuration.hpp"
 #include "tracking_test_support.hpp"
 
 using namespace docksight::core;
@@ -294,7 +295,7 @@ class TestTracker final : public QObject {
     QTest::addColumn<double>("hidden_s");
     QTest::addColumn<bool>("expect_lost");
     QTest::addColumn<bool>("expect_initializing");
-    const TrackerSettings s;
+    const TrackerSettings s = defaultTrackerSettings();
     QTest::newRow("short gap") << s.lost_after_s * 0.5 << false << false;
     QTest::newRow("2 s") << 2.0 << true << false;
     QTest::newRow("past the timeout") << s.lost_timeout_s + 1.0 << true << true;
@@ -565,8 +566,8 @@ class TestTracker final : public QObject {
   // tracker's own overrides applied internally.
   void scheduleOutput() {
     TrackerDriver driver;
-    QVERIFY(driver.tracker.setSchedule(defaultStageSchedule()).isOk());
-    const StageSchedule schedule = defaultStageSchedule();
+    const StageSchedule schedule = docksight::fixtures::shippedSchedule();
+    QVERIFY(driver.tracker.setSchedule(schedule).isOk());
     auto output = driver.step({});
     QVERIFY(output.scheduled_parameters.count("threshold") == 1);
     QVERIFY(output.scheduled_parameters.count("tracker") == 0);

@@ -1,6 +1,7 @@
 #pragma once
-// The per-frame path: source -> detectors -> fusion -> tracker -> identification -> solver ->
-// filter, one plain call per stage, everything a frame produced in one FrameResult.
+// The per-frame path, one call per stage with its inputs and outputs in view:
+//   acquire -> detect -> fuse -> track -> identify -> solve -> filter -> FrameResult.
+// Everything a frame produced is in its one FrameResult.
 //
 // The pipeline never blocks on a sink. It does not touch the source while processing: the
 // exposure and gain it wants applied are read with takeSourceCommands() by whoever drives the
@@ -23,6 +24,7 @@
 #include "docksight/interfaces/pose_filter.hpp"
 #include "docksight/interfaces/pose_solver.hpp"
 #include "docksight/parameters.hpp"
+#include "docksight/pipeline/pipeline_settings.hpp"
 #include "docksight/status.hpp"
 #include "docksight/uuv_model.hpp"
 
@@ -30,39 +32,32 @@ namespace docksight::core {
 
 class PluginRegistry;
 class Tracker;
+class DetectionStage;
+class IdentificationStage;
+class SolverStage;
+class FilterStage;
+class ParameterOwnerTable;
+class StageLog;
 struct FusionParameters;
 
 enum class ExposureMode { Auto = 1, Manual };
 
-// How detections reach identification. Tracking (the report's design): only the tracker's
-// confirmed tracks, in the Tracking state. SingleFrame: every frame on its own, the most
-// certain detections straight to identification (no persistence, no regions of interest), as
-// for evaluating the pose on a matrix of unrelated poses (the barge trials).
-enum class PipelineMode { Tracking = 1, SingleFrame };
-
-// Owner "pipeline": mode (tracking | single_frame), single_frame_min_certainty.
-ParameterSchema pipelineSchema();
-
-struct NamedDetector final {
+// One plugin instance in a role, with the id and schema it was created under.
+template <typename Interface>
+struct PluginSlot final {
   std::string id;
-  std::unique_ptr<LedDetector> detector;
+  std::unique_ptr<Interface> instance;
   ParameterSchema schema;
+
+  explicit operator bool() const { return instance != nullptr; }
 };
 
 struct PipelineComponents final {
-  std::unique_ptr<FrameSource> source;  // optional: process() works without one
-  std::string source_id;
-  ParameterSchema source_schema;
-  std::vector<NamedDetector> detectors;
-  std::unique_ptr<LedIdentifier> identifier;  // optional: the interim layout rule otherwise
-  std::string identifier_id;
-  ParameterSchema identifier_schema;
-  std::unique_ptr<PoseSolver> solver;         // optional: no pose otherwise
-  std::string solver_id;
-  ParameterSchema solver_schema;
-  std::unique_ptr<PoseFilter> filter;         // optional
-  std::string filter_id;
-  ParameterSchema filter_schema;
+  PluginSlot<FrameSource> source;              // optional: process() works without one
+  std::vector<PluginSlot<LedDetector>> detectors;
+  PluginSlot<LedIdentifier> identifier;        // optional: the interim layout rule otherwise
+  PluginSlot<PoseSolver> solver;               // optional: no pose otherwise
+  PluginSlot<PoseFilter> filter;               // optional
   CameraModel camera;
   UuvModel uuv;
 };
@@ -80,8 +75,8 @@ class Pipeline final {
   // Builds every component the configuration names through the registry, checks every
   // parameter and the stage schedule, and configures the source; nothing runs yet.
   static Result<std::unique_ptr<Pipeline>> create(PluginRegistry& registry, const Configuration& configuration);
-  // From components built by the caller (tests, fakes). `configuration` supplies parameters,
-  // the schedule and the roles' ids only.
+  // From components built by the caller (tests, fakes). `configuration` supplies parameters
+  // and the schedule only.
   static Result<std::unique_ptr<Pipeline>> fromComponents(PipelineComponents components,
                                                           const Configuration& configuration);
   ~Pipeline();
@@ -113,7 +108,8 @@ class Pipeline final {
   Status setManualGain(double gain_db);
   void reset();  // tracker to Initializing, identifier and filter forget their history
 
-  // Owners: detector ids, "fusion", "tracker", the source, solver, identifier and filter ids.
+  // Owners: detector ids, "fusion", "tracker", "pipeline", the source, identifier, solver and
+  // filter ids.
   std::vector<std::string> parameterOwners() const;
   const ParameterSchema* schemaOf(const std::string& owner) const;
   // Values in force for an owner: defaults, then configured values, then the schedule's.
@@ -121,29 +117,37 @@ class Pipeline final {
 
   const CameraModel& camera() const { return components_.camera; }
   const UuvModel& uuv() const { return components_.uuv; }
-  FrameSource* source() { return components_.source.get(); }
+  FrameSource* source() { return components_.source.instance.get(); }
   const SourceCapabilities& sourceCapabilities() const { return capabilities_; }
   std::vector<std::string> detectorIds() const;
-  const std::string& solverId() const { return components_.solver_id; }
+  const std::string& solverId() const { return components_.solver.id; }
+  PipelineMode mode() const { return settings_.mode; }
   TrackerState trackerState() const;
   const Tracker& tracker() const { return *tracker_; }
 
  private:
   explicit Pipeline(PipelineComponents components);
+  Status buildOwnerTable();
   Status configure(const Configuration& configuration);
   Status applyOwner(const std::string& owner);
   void applySchedule(const std::map<std::string, ParameterSet>& scheduled);
-  std::vector<Correspondence> correspondencesFor(const FrameResult& result);
-  void identify(FrameResult& result, const std::vector<std::size_t>& candidate_indices);
+
+  // The stages' glue: what each stage reads from the frame and from the one before.
+  bool acquire(const FramePtr& frame, FrameResult& result) const;
+  DetectorInput detectorInputFor(const Frame& frame) const;
+  void track(const Frame& frame, FrameResult& result, StageLog& log);
+  std::vector<std::size_t> identificationCandidates(const FrameResult& result) const;
+  std::optional<Pose> priorPose() const;
 
   PipelineComponents components_;
-  std::unique_ptr<Tracker> tracker_;
+  std::unique_ptr<DetectionStage> detection_;
   std::unique_ptr<FusionParameters> fusion_;
-  ParameterSchema fusion_schema_;
-  ParameterSchema tracker_schema_;
-  ParameterSchema pipeline_schema_;
-  PipelineMode mode_ = PipelineMode::Tracking;
-  double single_frame_min_certainty_ = 0.3;
+  std::unique_ptr<Tracker> tracker_;
+  std::unique_ptr<IdentificationStage> identification_;
+  std::unique_ptr<SolverStage> solving_;
+  std::unique_ptr<FilterStage> filtering_;
+  std::unique_ptr<ParameterOwnerTable> owners_;
+  PipelineSettings settings_;
   std::map<std::string, ParameterSet> configured_;  // by owner, validated
   std::map<std::string, ParameterSet> scheduled_;   // by owner, from the tracker's schedule
   SourceCapabilities capabilities_;
@@ -153,7 +157,7 @@ class Pipeline final {
   SourceCommands pending_;
   std::optional<double> manual_exposure_us_;
   std::optional<double> manual_gain_db_;
-  std::optional<Pose> prior_pose_;
+  std::optional<Pose> last_pose_;  // the last valid 6-DOF pose while tracking
   TrackerState last_state_ = TrackerState::Initializing;
   bool started_ = false;
 };

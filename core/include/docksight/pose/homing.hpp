@@ -12,7 +12,8 @@
 
 namespace docksight::core {
 
-// Direction to `preferred_led_id` when it is among the observations, else to the first one.
+// Direction to `preferred_led_id` (empty: the model's homing LED) when it is among the
+// observations, else to the first one.
 // Error when there is no observation at all.
 Result<PoseSolution> solveHoming(const CameraModel& camera, const UuvModel& uuv, const PoseObservations& observations,
                                  const std::string& preferred_led_id, const std::string& solver_id);

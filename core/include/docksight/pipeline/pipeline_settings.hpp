@@ -1,0 +1,22 @@
+#pragma once
+// The pipeline's own parameters (owner "pipeline" in the configuration), declared once in
+// pipelineParameterBinder()'s table.
+#include "docksight/parameter_binding.hpp"
+
+namespace docksight::core {
+
+// How detections reach identification. Tracking (the report's design): only the tracker's
+// confirmed tracks, in the Tracking state, with the previous pose as the prior. SingleFrame:
+// every frame on its own, as a static test matrix (the barge trials) or a folder of stills is
+// scored: no tracker, no stage schedule, no prior pose and no warm start; the most certain
+// detections go straight to identification and the solver starts cold.
+enum class PipelineMode { Tracking = 1, SingleFrame };
+
+struct PipelineSettings final {
+  PipelineMode mode = PipelineMode::Tracking;
+  double single_frame_min_certainty{};
+};
+
+const ParameterBinder<PipelineSettings>& pipelineParameterBinder();
+
+}  // namespace docksight::core

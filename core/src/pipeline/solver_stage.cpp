@@ -1,0 +1,44 @@
+#include "solver_stage.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace docksight::core {
+
+std::vector<Correspondence> correspondencesFor(const std::vector<Detection>& detections,
+                                               const std::vector<LedIdentity>& identities) {
+  std::vector<Correspondence> correspondences;
+  correspondences.reserve(identities.size());
+  for (const auto& identity : identities) {
+    const Detection& detection = detections[identity.detection_index];
+    Correspondence c;
+    c.led_index = identity.led_index;
+    c.pixel = {detection.centroid_px.x, detection.centroid_px.y};
+    // A blob's centroid is better than its size suggests, but never better than a tenth of a
+    // pixel; a bigger or dimmer blob is noisier.
+    c.sigma_px = std::clamp(0.25 * std::sqrt(std::max(detection.area_px, 1.0) / std::numbers::pi), 0.1, 5.0);
+    correspondences.push_back(c);
+  }
+  return correspondences;
+}
+
+std::optional<PoseSolution> SolverStage::solve(const std::vector<Detection>& detections,
+                                               const std::vector<LedIdentity>& identities,
+                                               const std::optional<Pose>& prior, StageLog& log) {
+  if (!solver_ || identities.empty()) return std::nullopt;
+  auto timer = log.time("solve");
+  SolverInput input;
+  input.camera = &camera_;
+  input.uuv = &uuv_;
+  input.correspondences = correspondencesFor(detections, identities);
+  input.prior = prior;
+  auto solved = solver_.instance->solve(input);
+  if (!solved) {
+    log.event("solver " + solver_.id + ": " + solved.error());
+    return std::nullopt;
+  }
+  return std::move(solved).value();
+}
+
+}  // namespace docksight::core
