@@ -1,44 +1,49 @@
 # libdocksight_ui: the operator console's panels (Qt 6 Widgets, Qt Charts) and DockSight's own
 # Qt 6 bridge to VTK 9.1 (vtkGenericOpenGLRenderWindow in a Qt OpenGL context). VTK's
 # GUISupportQt is the Qt 5 module and is never linked. VTK headers stay in the .cpp files.
+# Rooms: shell/ (the window, command line, status bar), session/ (the pipeline's threads and
+# results reaching the views), video/ (the frame and its overlay), scene/ (the 3-D view),
+# panels/ (tracker, exposure, parameters, pose plots). Public headers are in include/, those
+# used only inside the library beside their sources.
 add_library(docksight_ui SHARED
-  src/console_options.cpp
-  src/exposure_panel.cpp
-  src/frame_image.cpp
-  src/health_bar.cpp
-  src/ignore_mask.cpp
-  src/log_scale.cpp
-  src/main_window.cpp
-  src/overlay_painter.cpp
-  src/parameter_panel.cpp
-  src/parameter_variant.cpp
-  src/pipeline_session.cpp
-  src/pose_plot_panel.cpp
-  src/result_dispatcher.cpp
-  src/result_summary.cpp
-  src/scene_panel.cpp
-  src/scene_view.cpp
-  src/state_timeline.cpp
-  src/surface_format.cpp
-  src/tracker_panel.cpp
-  src/video_panel.cpp
-  src/video_view.cpp
-  src/vtk_render_widget.cpp
-  src/window_capture.cpp
-  include/docksight/ui/exposure_panel.hpp
-  include/docksight/ui/health_bar.hpp
-  include/docksight/ui/main_window.hpp
-  include/docksight/ui/parameter_panel.hpp
-  include/docksight/ui/pipeline_session.hpp
-  include/docksight/ui/pose_plot_panel.hpp
-  include/docksight/ui/result_dispatcher.hpp
-  include/docksight/ui/scene_panel.hpp
-  include/docksight/ui/scene_view.hpp
-  include/docksight/ui/state_timeline.hpp
-  include/docksight/ui/tracker_panel.hpp
-  include/docksight/ui/video_panel.hpp
-  include/docksight/ui/video_view.hpp
-  include/docksight/ui/vtk_render_widget.hpp
+  src/panels/exposure_panel.cpp
+  src/panels/log_scale.cpp
+  src/panels/parameter_panel.cpp
+  src/panels/parameter_variant.cpp
+  src/panels/pose_plot_panel.cpp
+  src/panels/state_timeline.cpp
+  src/panels/state_timeline.hpp
+  src/panels/tracker_panel.cpp
+  src/scene/scene_panel.cpp
+  src/scene/scene_view.cpp
+  src/scene/vtk_render_widget.cpp
+  src/session/pipeline_session.cpp
+  src/session/result_dispatcher.cpp
+  src/session/result_summary.cpp
+  src/shell/console_options.cpp
+  src/shell/health_bar.cpp
+  src/shell/main_window.cpp
+  src/shell/surface_format.cpp
+  src/shell/window_capture.cpp
+  src/video/frame_image.cpp
+  src/video/ignore_mask.cpp
+  src/video/overlay_painter.cpp
+  src/video/overlay_painter.hpp
+  src/video/video_panel.cpp
+  src/video/video_view.cpp
+  include/docksight/ui/panels/exposure_panel.hpp
+  include/docksight/ui/panels/parameter_panel.hpp
+  include/docksight/ui/panels/pose_plot_panel.hpp
+  include/docksight/ui/panels/tracker_panel.hpp
+  include/docksight/ui/scene/scene_panel.hpp
+  include/docksight/ui/scene/scene_view.hpp
+  include/docksight/ui/scene/vtk_render_widget.hpp
+  include/docksight/ui/session/pipeline_session.hpp
+  include/docksight/ui/session/result_dispatcher.hpp
+  include/docksight/ui/shell/health_bar.hpp
+  include/docksight/ui/shell/main_window.hpp
+  include/docksight/ui/video/video_panel.hpp
+  include/docksight/ui/video/video_view.hpp
 )
 add_library(docksight::ui ALIAS docksight_ui)
 set_target_properties(docksight_ui PROPERTIES AUTOMOC ON OUTPUT_NAME docksight_ui)

@@ -1,5 +1,6 @@
 // docksight: the operator console. Parses the command line, builds the pipeline the options
-// describe (by default the simulator's docking scenario in real time) and shows the window.
+// describe (resources/config/default.json with console.json over it: the simulator's docking
+// scenario in real time) and shows the window.
 // Unattended runs: --quit-after-s N quits after N seconds, --screenshot FILE saves the whole
 // window first, --summary prints a line of tracker state and pose every second.
 #include <cstdio>
@@ -9,15 +10,15 @@
 #include <QCommandLineParser>
 #include <QTimer>
 
-#include "docksight/ui/console_options.hpp"
-#include "docksight/ui/main_window.hpp"
-#include "docksight/ui/pipeline_session.hpp"
-#include "docksight/ui/result_dispatcher.hpp"
-#include "docksight/ui/result_summary.hpp"
-#include "docksight/ui/surface_format.hpp"
-#include "docksight/ui/video_panel.hpp"
-#include "docksight/ui/video_view.hpp"
-#include "docksight/ui/window_capture.hpp"
+#include "docksight/ui/shell/console_options.hpp"
+#include "docksight/ui/shell/main_window.hpp"
+#include "docksight/ui/session/pipeline_session.hpp"
+#include "docksight/ui/session/result_dispatcher.hpp"
+#include "docksight/ui/session/result_summary.hpp"
+#include "docksight/ui/shell/surface_format.hpp"
+#include "docksight/ui/video/video_panel.hpp"
+#include "docksight/ui/video/video_view.hpp"
+#include "docksight/ui/shell/window_capture.hpp"
 
 namespace {
 
@@ -46,13 +47,15 @@ int main(int argc, char** argv) {
   parser.addVersionOption();
   docksight::ui::addConsoleOptions(parser);
   parser.process(app);
-  auto options = docksight::ui::consoleOptionsFrom(parser);
+  // The plugins first: which source takes --input or --scenario is in their metadata.
+  const auto registry = docksight::ui::makeDefaultRegistry();
+  auto options = docksight::ui::consoleOptionsFrom(parser, *registry);
   if (!options) {
     std::fprintf(stderr, "docksight: %s\n", options.error().c_str());
     return 2;
   }
 
-  docksight::ui::MainWindow window(docksight::ui::makeDefaultRegistry());
+  docksight::ui::MainWindow window(registry);
   window.show();
   if (auto started = window.runConfiguration(options->configuration); !started) {
     std::fprintf(stderr, "docksight: %s\n", started.message().c_str());

@@ -6,12 +6,15 @@ foreach(test frame_image ignore_mask log_scale video_view tracker_panel exposure
   docksight_add_qtest(tst_${test} SOURCES tst_${test}.cpp LIBRARIES docksight::ui LABELS gui)
 endforeach()
 add_dependencies(tst_main_window docksight_detector_threshold docksight_detector_gradient)
+# Which source takes --input or --scenario is read from the source plugins.
+add_dependencies(tst_console_options docksight_source_simulator docksight_source_sequence)
 
 # docksight_add_gl_test(<name> SOURCES <src>... [DEPENDS <target>...])
 function(docksight_add_gl_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE docksight::ui Qt6::Test)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/fixtures)
   target_compile_definitions(${name} PRIVATE
     DOCKSIGHT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     DOCKSIGHT_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"

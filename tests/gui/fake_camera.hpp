@@ -18,6 +18,7 @@
 #include "docksight/io/model_files.hpp"
 #include "docksight/pipeline/pipeline.hpp"
 #include "docksight/plugin_registry.hpp"
+#include "shipped_configuration.hpp"
 
 namespace docksight::tests {
 
@@ -114,8 +115,7 @@ inline core::Result<std::unique_ptr<core::Pipeline>> fakeCameraPipeline(core::Pl
   core::PipelineComponents components;
   auto camera = std::make_unique<FakeCamera>(std::move(log), std::move(spots), frame_rate_hz);
   components.camera = camera->cameraModel();
-  components.source = std::move(camera);
-  components.source_id = "fake";
+  components.source = {"fake", std::move(camera), {}};
   for (const std::string id : {"threshold", "gradient"}) {
     auto detector = registry.createDetector(id);
     if (!detector) return detector.status();
@@ -125,7 +125,7 @@ inline core::Result<std::unique_ptr<core::Pipeline>> fakeCameraPipeline(core::Pl
   auto uuv = core::loadUuvModel(std::string(DOCKSIGHT_RESOURCE_DIR) + "/models/iver2-5led.json");
   if (!uuv) return uuv.status();
   components.uuv = uuv.value();
-  core::Configuration configuration;
+  core::Configuration configuration = fixtures::shippedConfiguration();
   configuration.source = "fake";
   configuration.solver.clear();
   return core::Pipeline::fromComponents(std::move(components), configuration);

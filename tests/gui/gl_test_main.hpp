@@ -4,7 +4,7 @@
 #include <QApplication>
 #include <QtTest>
 
-#include "docksight/ui/surface_format.hpp"
+#include "docksight/ui/shell/surface_format.hpp"
 
 #define DOCKSIGHT_GL_TEST_MAIN(TestClass)        \
   int main(int argc, char** argv) {              \

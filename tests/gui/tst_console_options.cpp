@@ -1,18 +1,29 @@
 // The console's command line.
 #include <QtTest>
 
-#include "docksight/ui/console_options.hpp"
+#include "docksight/ui/session/pipeline_session.hpp"
+#include "docksight/ui/shell/console_options.hpp"
 
 using namespace docksight;
 
 namespace {
 
 core::Result<ui::ConsoleOptions> parse(QStringList arguments) {
+  static const auto registry = ui::makeDefaultRegistry();
   QCommandLineParser parser;
   ui::addConsoleOptions(parser);
   arguments.prepend(QStringLiteral("docksight"));
   if (!parser.parse(arguments)) return core::Status::error(parser.errorText().toStdString());
-  return ui::consoleOptionsFrom(parser);
+  return ui::consoleOptionsFrom(parser, *registry);
+}
+
+// The value in force for a source parameter: the console's defaults, then the command line.
+QJsonValue valueOf(const core::Configuration& configuration, const std::string& owner, const QString& name) {
+  for (const auto* layer : {&configuration.parameters, &configuration.default_parameters}) {
+    const auto it = layer->find(owner);
+    if (it != layer->end() && it->second.contains(name)) return it->second.value(name);
+  }
+  return QJsonValue();
 }
 
 }  // namespace
@@ -25,9 +36,10 @@ class TestConsoleOptions : public QObject {
     const auto options = parse({});
     QVERIFY2(options.isOk(), options.isOk() ? "" : options.error().c_str());
     QCOMPARE(options->configuration.source, std::string("simulator"));
-    const QJsonObject simulator = options->configuration.parameters.at("simulator");
-    QCOMPARE(simulator.value(QStringLiteral("real_time")).toBool(), true);
-    QCOMPARE(simulator.value(QStringLiteral("loop")).toBool(), true);
+    QCOMPARE(valueOf(options->configuration, "simulator", QStringLiteral("real_time")).toBool(), true);
+    QCOMPARE(valueOf(options->configuration, "simulator", QStringLiteral("loop")).toBool(), true);
+    QCOMPARE(valueOf(options->configuration, "tracker", QStringLiteral("exposure_controller")).toString(),
+             QStringLiteral("band"));
     QVERIFY(!options->screenshot_path);
     QVERIFY(!options->quit_after_s);
     QVERIFY(!options->summary);

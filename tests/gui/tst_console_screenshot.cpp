@@ -7,14 +7,14 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
-#include "docksight/ui/console_options.hpp"
-#include "docksight/ui/main_window.hpp"
-#include "docksight/ui/result_dispatcher.hpp"
-#include "docksight/ui/scene_panel.hpp"
-#include "docksight/ui/scene_view.hpp"
-#include "docksight/ui/video_panel.hpp"
-#include "docksight/ui/video_view.hpp"
-#include "docksight/ui/window_capture.hpp"
+#include "docksight/ui/shell/console_options.hpp"
+#include "docksight/ui/shell/main_window.hpp"
+#include "docksight/ui/session/result_dispatcher.hpp"
+#include "docksight/ui/scene/scene_panel.hpp"
+#include "docksight/ui/scene/scene_view.hpp"
+#include "docksight/ui/video/video_panel.hpp"
+#include "docksight/ui/video/video_view.hpp"
+#include "docksight/ui/shell/window_capture.hpp"
 #include "gl_test_main.hpp"
 #include "scene_pixels.hpp"
 
@@ -47,9 +47,10 @@ class TestConsoleScreenshot : public QObject {
     window.resize(1600, 1000);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
-    core::Configuration configuration;  // the console's default: simulator, docking scenario
+    auto defaults = ui::consoleDefaultConfiguration();  // simulator, docking scenario
+    QVERIFY2(defaults.isOk(), defaults.isOk() ? "" : defaults.error().c_str());
+    core::Configuration configuration = std::move(defaults).value();
     configuration.parameters["simulator"].insert(QStringLiteral("real_time"), false);
-    ui::applyConsoleDefaults(configuration);
     const auto started = window.runConfiguration(configuration);
     QVERIFY2(started.isOk(), started.message().c_str());
 

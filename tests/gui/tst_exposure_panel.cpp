@@ -4,7 +4,7 @@
 #include <QRadioButton>
 #include <QSlider>
 
-#include "docksight/ui/exposure_panel.hpp"
+#include "docksight/ui/panels/exposure_panel.hpp"
 
 using namespace docksight;
 

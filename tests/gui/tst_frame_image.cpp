@@ -3,7 +3,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "docksight/ui/frame_image.hpp"
+#include "docksight/ui/video/frame_image.hpp"
 
 using docksight::ui::DisplayLevels;
 using docksight::ui::FrameImage;

@@ -1,7 +1,7 @@
 // HealthBar: the runner's counters on one line.
 #include <QtTest>
 
-#include "docksight/ui/health_bar.hpp"
+#include "docksight/ui/shell/health_bar.hpp"
 
 using namespace docksight;
 

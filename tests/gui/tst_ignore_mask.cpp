@@ -1,7 +1,7 @@
 // IgnoreMask: the operator's mask drawn and erased with a round brush.
 #include <QtTest>
 
-#include "docksight/ui/ignore_mask.hpp"
+#include "docksight/ui/video/ignore_mask.hpp"
 
 using docksight::ui::IgnoreMask;
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "docksight/ui/log_scale.hpp"
+#include "docksight/ui/panels/log_scale.hpp"
 
 using docksight::ui::LogScale;
 

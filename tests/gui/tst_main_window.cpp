@@ -6,12 +6,12 @@
 #include <QPointer>
 #include <QRadioButton>
 
-#include "docksight/ui/exposure_panel.hpp"
-#include "docksight/ui/main_window.hpp"
-#include "docksight/ui/result_dispatcher.hpp"
-#include "docksight/ui/tracker_panel.hpp"
-#include "docksight/ui/video_panel.hpp"
-#include "docksight/ui/video_view.hpp"
+#include "docksight/ui/panels/exposure_panel.hpp"
+#include "docksight/ui/shell/main_window.hpp"
+#include "docksight/ui/session/result_dispatcher.hpp"
+#include "docksight/ui/panels/tracker_panel.hpp"
+#include "docksight/ui/video/video_panel.hpp"
+#include "docksight/ui/video/video_view.hpp"
 #include "fake_camera.hpp"
 
 using namespace docksight;

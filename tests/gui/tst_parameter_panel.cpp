@@ -7,8 +7,8 @@
 #include <QLineEdit>
 #include <QSpinBox>
 
-#include "docksight/ui/parameter_panel.hpp"
-#include "docksight/ui/parameter_variant.hpp"
+#include "docksight/ui/panels/parameter_panel.hpp"
+#include "docksight/ui/panels/parameter_variant.hpp"
 
 using namespace docksight;
 

@@ -1,7 +1,7 @@
 // PosePlotPanel: estimate and truth over time, buffered into the charts.
 #include <QtTest>
 
-#include "docksight/ui/pose_plot_panel.hpp"
+#include "docksight/ui/panels/pose_plot_panel.hpp"
 
 using namespace docksight;
 

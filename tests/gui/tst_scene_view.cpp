@@ -3,7 +3,7 @@
 #include <QtTest>
 
 #include "docksight/io/model_files.hpp"
-#include "docksight/ui/scene_view.hpp"
+#include "docksight/ui/scene/scene_view.hpp"
 #include "docksight/units.hpp"
 #include "gl_test_main.hpp"
 #include "scene_pixels.hpp"

@@ -1,7 +1,7 @@
 // TrackerPanel: shows the state, the counts, the pose and the transitions a FrameResult holds.
 #include <QtTest>
 
-#include "docksight/ui/tracker_panel.hpp"
+#include "docksight/ui/panels/tracker_panel.hpp"
 #include "docksight/units.hpp"
 
 using namespace docksight;

@@ -3,7 +3,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "docksight/ui/video_view.hpp"
+#include "docksight/ui/video/video_view.hpp"
 
 using namespace docksight;
 
@@ -53,8 +53,14 @@ class TestVideoView : public QObject {
   Q_OBJECT
 
  private Q_SLOTS:
-  void detectionsInTheReportColours() {
+  // Each detector's detections in its colour (the report's: threshold green, gradient yellow),
+  // one ring per detector, in the pipeline's order.
+  void detectionsInTheirDetectorsColours() {
     ui::VideoView view;
+    ui::DetectorStyles styles;
+    styles.add("threshold", QColor(0, 255, 0));
+    styles.add("gradient", QColor(255, 255, 0));
+    view.setDetectorStyles(styles);
     view.resize(640, 480);
     view.show();
     QVERIFY(QTest::qWaitForWindowExposed(&view));

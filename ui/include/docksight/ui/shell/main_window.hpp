@@ -1,0 +1,104 @@
+#pragma once
+// The console's main window. It only creates the docks and menus and wires the panels to the
+// current pipeline session: results flow runner -> ResultDispatcher -> panels; operator
+// actions flow panels -> the runner's queued live controls. Closing the window stops the
+// pipeline (PipelineRunner::stop) before anything is destroyed.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <QMainWindow>
+#include <QTimer>
+
+#include "docksight/config.hpp"
+#include "docksight/plugin_registry.hpp"
+#include "docksight/status.hpp"
+#include "docksight/ui/session/pipeline_session.hpp"
+#include "docksight/ui/video/overlay_style.hpp"
+
+class QActionGroup;
+class QDockWidget;
+class QLabel;
+class QMenu;
+
+namespace docksight::ui {
+
+class ExposurePanel;
+class HealthBar;
+class ParameterPanel;
+class PosePlotPanel;
+class ResultDispatcher;
+class ScenePanel;
+class TrackerPanel;
+class VideoPanel;
+
+class MainWindow final : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  // `registry` lists the plugins the menus offer; it may be null (tests with fakes).
+  explicit MainWindow(std::shared_ptr<core::PluginRegistry> registry, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Builds a session from the configuration and runs it, replacing the current one. On failure
+  // the current session keeps running and the reason is returned (and shown).
+  core::Status runConfiguration(const core::Configuration& configuration);
+  // Runs a session built by the caller (stopping and replacing the current one).
+  core::Status runSession(std::unique_ptr<PipelineSession> session);
+  // Stops the pipeline; the window stays open.
+  void stopSession();
+  PipelineSession* session() const { return session_.get(); }
+
+  VideoPanel* videoPanel() const { return video_; }
+  ScenePanel* scenePanel() const { return scene_; }
+  TrackerPanel* trackerPanel() const { return tracker_; }
+  ExposurePanel* exposurePanel() const { return exposure_; }
+  ParameterPanel* parameterPanel() const { return parameters_; }
+  PosePlotPanel* posePlotPanel() const { return plots_; }
+  HealthBar* healthBar() const { return health_; }
+  ResultDispatcher* dispatcher() const { return dispatcher_; }
+
+ Q_SIGNALS:
+  // A session started (after the panels were wired to it).
+  void sessionStarted();
+  void sessionFailed(const QString& message);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  QDockWidget* addPanel(QWidget* panel, const QString& title, Qt::DockWidgetArea area);
+  void buildMenus();
+  void rebuildPluginMenus();
+  void wireSession();
+  void onResult(const std::shared_ptr<const core::FrameResult>& result);
+  void refreshSlow();
+  void addSourceEntry(const core::PluginInfo& info, const core::Configuration& current, QActionGroup* group);
+  // The running session's configuration, else the console's defaults.
+  core::Configuration currentConfiguration() const;
+  void changeConfiguration(const std::function<void(core::Configuration&)>& change);
+  // Asks for the path a source is opened from and runs it on that path.
+  void openInput(const std::string& source_id);
+  DetectorStyles detectorStyles(const std::vector<std::string>& detector_ids) const;
+  void saveScreenshot();
+  void showMessage(const QString& message, bool error);
+
+  std::shared_ptr<core::PluginRegistry> registry_;
+  std::unique_ptr<PipelineSession> session_;
+  ResultDispatcher* dispatcher_ = nullptr;
+  VideoPanel* video_ = nullptr;
+  ScenePanel* scene_ = nullptr;
+  TrackerPanel* tracker_ = nullptr;
+  ExposurePanel* exposure_ = nullptr;
+  ParameterPanel* parameters_ = nullptr;
+  PosePlotPanel* plots_ = nullptr;
+  HealthBar* health_ = nullptr;
+  QLabel* message_ = nullptr;
+  QMenu* source_menu_ = nullptr;
+  QMenu* plugins_menu_ = nullptr;
+  QMenu* view_menu_ = nullptr;
+  QTimer slow_timer_;
+  std::vector<QMetaObject::Connection> session_connections_;
+};
+
+}  // namespace docksight::ui

@@ -1,0 +1,47 @@
+#include "docksight/ui/session/pipeline_session.hpp"
+
+#include <cstdio>
+
+namespace docksight::ui {
+
+std::shared_ptr<core::PluginRegistry> makeDefaultRegistry() {
+  core::PluginContext context;
+  context.resource_dir = core::defaultResourceDirectory();
+  context.log = [](core::LogLevel level, const std::string& message) {
+    if (level >= core::LogLevel::Warning) std::fprintf(stderr, "%s\n", message.c_str());
+  };
+  auto registry = std::make_shared<core::PluginRegistry>(context);
+  registry->loadDirectory(core::PluginRegistry::defaultPluginDirectory());
+  for (const auto& rejected : registry->rejected())
+    std::fprintf(stderr, "warning: plugin %s rejected: %s\n", rejected.path.c_str(), rejected.reason.c_str());
+  return registry;
+}
+
+PipelineSession::PipelineSession(std::shared_ptr<core::PluginRegistry> registry,
+                                 std::unique_ptr<core::Pipeline> pipeline, core::Configuration configuration)
+    : registry_(std::move(registry)),
+      configuration_(std::move(configuration)),
+      runner_(std::make_unique<core::PipelineRunner>(std::move(pipeline))) {}
+
+PipelineSession::~PipelineSession() {
+  if (runner_) runner_->stop();
+  runner_.reset();
+}
+
+core::Result<std::unique_ptr<PipelineSession>> PipelineSession::create(std::shared_ptr<core::PluginRegistry> registry,
+                                                                       const core::Configuration& configuration) {
+  if (!registry) return core::Status::error("no plugin registry");
+  auto pipeline = core::Pipeline::create(*registry, configuration);
+  if (!pipeline) return pipeline.status();
+  return std::unique_ptr<PipelineSession>(
+      new PipelineSession(std::move(registry), std::move(pipeline).value(), configuration));
+}
+
+std::unique_ptr<PipelineSession> PipelineSession::fromPipeline(std::unique_ptr<core::Pipeline> pipeline,
+                                                               const core::Configuration& configuration,
+                                                               std::shared_ptr<core::PluginRegistry> registry) {
+  return std::unique_ptr<PipelineSession>(
+      new PipelineSession(std::move(registry), std::move(pipeline), configuration));
+}
+
+}  // namespace docksight::ui

@@ -1,0 +1,77 @@
+#include "docksight/ui/shell/console_options.hpp"
+
+#include <cmath>
+
+#include <QJsonValue>
+#include <QRegularExpression>
+
+#include "docksight/cli_options.hpp"
+
+namespace docksight::ui {
+
+void addConsoleOptions(QCommandLineParser& parser) {
+  core::addPipelineOptions(parser);
+  parser.addOption({"set", "Sets one plugin parameter, e.g. simulator.frame_rate_hz=25 (repeatable).",
+                    "owner.name=value"});
+  parser.addOption({"screenshot", "Saves the whole window to this PNG (at --quit-after-s, or on exit).", "file"});
+  parser.addOption({"quit-after-s", "Quits after this many seconds of wall time.", "seconds"});
+  parser.addOption({"summary", "Prints a line of tracker state and pose to stdout every second."});
+}
+
+core::Status applyParameterAssignment(core::Configuration& configuration, const QString& assignment) {
+  static const QRegularExpression pattern(QStringLiteral("^([a-z0-9_-]+)\\.([a-z0-9_]+)=(.*)$"));
+  const auto match = pattern.match(assignment);
+  if (!match.hasMatch())
+    return core::Status::error("--set '" + assignment.toStdString() +
+                               "' must read owner.name=value (e.g. simulator.frame_rate_hz=25)");
+  const QString owner = match.captured(1);
+  const QString name = match.captured(2);
+  const QString text = match.captured(3);
+  QJsonValue value;
+  bool is_number = false;
+  const double number = text.toDouble(&is_number);
+  if (text == QLatin1String("true") || text == QLatin1String("false")) {
+    value = text == QLatin1String("true");
+  } else if (is_number && std::isfinite(number)) {
+    // Whole numbers stay integers so that int parameters accept them.
+    bool is_integer = false;
+    const qlonglong integer = text.toLongLong(&is_integer);
+    value = is_integer ? QJsonValue(integer) : QJsonValue(number);
+  } else {
+    value = text;
+  }
+  configuration.parameters[owner.toStdString()].insert(name, value);
+  return core::Status::ok();
+}
+
+std::string consoleDefaultsPath() { return core::defaultResourceDirectory() + "/config/console.json"; }
+
+core::Result<core::Configuration> consoleDefaultConfiguration() {
+  return core::loadDefaultConfiguration({consoleDefaultsPath()});
+}
+
+core::Result<ConsoleOptions> consoleOptionsFrom(const QCommandLineParser& parser, const core::PluginRegistry& registry) {
+  auto configuration = core::configurationFrom(parser, registry, {consoleDefaultsPath()});
+  if (!configuration) return configuration.status();
+  ConsoleOptions options;
+  options.configuration = std::move(configuration).value();
+  auto& config = options.configuration;
+  for (const QString& assignment : parser.values("set"))
+    if (auto s = applyParameterAssignment(config, assignment); !s) return s;
+  if (parser.isSet("screenshot")) {
+    const QString path = parser.value("screenshot");
+    if (path.isEmpty()) return core::Status::error("--screenshot needs a file name");
+    options.screenshot_path = path.toStdString();
+  }
+  if (parser.isSet("quit-after-s")) {
+    bool ok = false;
+    const double seconds = parser.value("quit-after-s").toDouble(&ok);
+    if (!ok || !std::isfinite(seconds) || seconds < 0.0)
+      return core::Status::error("--quit-after-s must be a number of seconds >= 0");
+    options.quit_after_s = seconds;
+  }
+  options.summary = parser.isSet("summary");
+  return options;
+}
+
+}  // namespace docksight::ui

@@ -1,0 +1,42 @@
+#include "docksight/ui/shell/health_bar.hpp"
+
+#include <QHBoxLayout>
+#include <QLabel>
+
+namespace docksight::ui {
+
+HealthBar::HealthBar(QWidget* parent) : QWidget(parent) {
+  setObjectName(QStringLiteral("healthBar"));
+  auto* layout = new QHBoxLayout(this);
+  layout->setContentsMargins(4, 0, 4, 0);
+  rates_ = new QLabel(tr("pipeline not running"), this);
+  rates_->setObjectName(QStringLiteral("healthRates"));
+  stages_ = new QLabel(this);
+  stages_->setObjectName(QStringLiteral("healthStages"));
+  stages_->setStyleSheet(QStringLiteral("color: palette(mid)"));
+  layout->addWidget(rates_);
+  layout->addSpacing(16);
+  layout->addWidget(stages_, 1);
+}
+
+void HealthBar::showCounters(const core::RunnerCounters& counters, double view_fps) {
+  const bool dropping = counters.frames_dropped > last_dropped_;
+  last_dropped_ = counters.frames_dropped;
+  rates_->setText(tr("acquired %1 fps  processed %2 fps  view %3 fps  dropped %4  errors %5  latency %6 ms")
+                      .arg(counters.acquisition_fps, 0, 'f', 1)
+                      .arg(counters.processing_fps, 0, 'f', 1)
+                      .arg(view_fps, 0, 'f', 1)
+                      .arg(counters.frames_dropped)
+                      .arg(counters.acquisition_errors)
+                      .arg(counters.last_latency_us / 1000.0, 0, 'f', 1));
+  rates_->setStyleSheet(dropping || counters.acquisition_errors > 0 ? QStringLiteral("color: #d03030")
+                                                                    : QString());
+  QStringList stages;
+  for (const auto& [stage, duration_us] : counters.stage_us)
+    stages << QStringLiteral("%1 %2 ms").arg(QString::fromStdString(stage)).arg(duration_us / 1000.0, 0, 'f', 2);
+  stages_->setText(stages.join(QStringLiteral("  ")));
+}
+
+QString HealthBar::text() const { return rates_->text() + QLatin1Char(' ') + stages_->text(); }
+
+}  // namespace docksight::ui

@@ -1,0 +1,422 @@
+#include "docksight/ui/shell/main_window.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QStatusBar>
+
+#include "docksight/parameter_owners.hpp"
+#include "docksight/ui/shell/console_options.hpp"
+#include "docksight/ui/panels/exposure_panel.hpp"
+#include "docksight/ui/shell/health_bar.hpp"
+#include "docksight/ui/panels/parameter_panel.hpp"
+#include "docksight/ui/panels/parameter_variant.hpp"
+#include "docksight/ui/panels/pose_plot_panel.hpp"
+#include "docksight/ui/session/result_dispatcher.hpp"
+#include "docksight/ui/scene/scene_panel.hpp"
+#include "docksight/ui/panels/tracker_panel.hpp"
+#include "docksight/ui/video/video_panel.hpp"
+#include "docksight/ui/video/video_view.hpp"
+#include "docksight/ui/shell/window_capture.hpp"
+
+namespace docksight::ui {
+
+namespace {
+
+QString pluginLabel(const core::PluginInfo& info) {
+  return QStringLiteral("%1  —  %2").arg(QString::fromStdString(info.id), QString::fromStdString(info.description));
+}
+
+}  // namespace
+
+MainWindow::MainWindow(std::shared_ptr<core::PluginRegistry> registry, QWidget* parent)
+    : QMainWindow(parent), registry_(std::move(registry)) {
+  setObjectName(QStringLiteral("mainWindow"));
+  setWindowTitle(tr("DockSight"));
+  resize(1600, 1000);
+  setDockNestingEnabled(true);
+  // Every panel is a dock; the central widget is only the anchor Qt requires.
+  auto* anchor = new QWidget(this);
+  anchor->setMaximumSize(0, 0);
+  setCentralWidget(anchor);
+
+  dispatcher_ = new ResultDispatcher(this);
+  connect(dispatcher_, &ResultDispatcher::resultReady, this, &MainWindow::onResult);
+
+  video_ = new VideoPanel(this);
+  scene_ = new ScenePanel(this);
+  tracker_ = new TrackerPanel(this);
+  exposure_ = new ExposurePanel(this);
+  parameters_ = new ParameterPanel(this);
+  plots_ = new PosePlotPanel(this);
+  QDockWidget* video_dock = addPanel(video_, tr("Video"), Qt::LeftDockWidgetArea);
+  QDockWidget* scene_dock = addPanel(scene_, tr("3-D view"), Qt::RightDockWidgetArea);
+  QDockWidget* tracker_dock = addPanel(tracker_, tr("Tracker"), Qt::RightDockWidgetArea);
+  QDockWidget* exposure_dock = addPanel(exposure_, tr("Exposure"), Qt::RightDockWidgetArea);
+  QDockWidget* parameter_dock = addPanel(parameters_, tr("Parameters"), Qt::RightDockWidgetArea);
+  QDockWidget* plot_dock = addPanel(plots_, tr("Pose plots"), Qt::LeftDockWidgetArea);
+  splitDockWidget(video_dock, plot_dock, Qt::Vertical);
+  splitDockWidget(scene_dock, tracker_dock, Qt::Vertical);
+  splitDockWidget(tracker_dock, exposure_dock, Qt::Horizontal);
+  tabifyDockWidget(exposure_dock, parameter_dock);
+  exposure_dock->raise();
+  resizeDocks({video_dock, scene_dock}, {900, 700}, Qt::Horizontal);
+  resizeDocks({video_dock, plot_dock}, {680, 240}, Qt::Vertical);
+  resizeDocks({scene_dock, tracker_dock}, {520, 400}, Qt::Vertical);
+
+  health_ = new HealthBar(this);
+  statusBar()->addWidget(health_, 1);
+  message_ = new QLabel(this);
+  message_->setObjectName(QStringLiteral("statusMessage"));
+  statusBar()->addPermanentWidget(message_);
+
+  // Operator actions -> the runner's queued live controls.
+  connect(video_->view(), &VideoView::ignoreMaskChanged, this, [this] {
+    if (session_) session_->runner().setIgnoreMask(video_->view()->ignoreMask().toPipelineMask());
+  });
+  connect(exposure_, &ExposurePanel::manualModeRequested, this, [this](bool manual) {
+    if (session_) session_->runner().setExposureMode(manual ? core::ExposureMode::Manual : core::ExposureMode::Auto);
+  });
+  connect(exposure_, &ExposurePanel::manualExposureRequested, this, [this](double exposure_us) {
+    if (session_) session_->runner().setManualExposure(exposure_us);
+  });
+  connect(exposure_, &ExposurePanel::manualGainRequested, this, [this](double gain_db) {
+    if (session_) session_->runner().setManualGain(gain_db);
+  });
+  connect(parameters_, &ParameterPanel::parameterEdited, this,
+          [this](const QString& owner, const QString& name, const QVariant& value) {
+            if (session_) session_->runner().setParameter(owner.toStdString(), name.toStdString(), fromVariant(value));
+          });
+
+  buildMenus();
+  slow_timer_.setInterval(500);
+  connect(&slow_timer_, &QTimer::timeout, this, &MainWindow::refreshSlow);
+  slow_timer_.start();
+}
+
+MainWindow::~MainWindow() {
+  stopSession();
+  session_.reset();
+}
+
+QDockWidget* MainWindow::addPanel(QWidget* panel, const QString& title, Qt::DockWidgetArea area) {
+  auto* dock = new QDockWidget(title, this);
+  dock->setObjectName(panel->objectName() + QStringLiteral("Dock"));
+  dock->setWidget(panel);
+  dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                    QDockWidget::DockWidgetClosable);
+  addDockWidget(area, dock);
+  return dock;
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  // One "Open" per source that is opened from a path (its metadata's input hint).
+  bool first_open = true;
+  if (registry_) {
+    for (const auto* info : registry_->ofKind(core::PluginKind::Source)) {
+      if (info->hints.input_parameter.empty()) continue;
+      const std::string id = info->id;
+      QAction* open = file->addAction(tr("Open %1...").arg(QString::fromStdString(info->label())), this,
+                                      [this, id] { openInput(id); });
+      if (first_open) open->setShortcut(QKeySequence::Open);
+      first_open = false;
+    }
+  }
+  file->addAction(tr("Save screenshot..."), QKeySequence(tr("Ctrl+S")), this, &MainWindow::saveScreenshot);
+  file->addSeparator();
+  file->addAction(tr("Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  source_menu_ = menuBar()->addMenu(tr("&Source"));
+  plugins_menu_ = menuBar()->addMenu(tr("&Plugins"));
+
+  QMenu* tracker = menuBar()->addMenu(tr("&Tracker"));
+  tracker->addAction(tr("Reset tracker"), QKeySequence(tr("Ctrl+R")), this, [this] {
+    if (session_) session_->runner().resetTracker();
+  });
+  tracker->addAction(tr("Clear mask"), this, [this] { video_->view()->clearIgnoreMask(); });
+  tracker->addAction(tr("Stop pipeline"), this, &MainWindow::stopSession);
+
+  view_menu_ = menuBar()->addMenu(tr("&View"));
+  for (QDockWidget* dock : findChildren<QDockWidget*>()) view_menu_->addAction(dock->toggleViewAction());
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("Controls"), this, [this] {
+    QMessageBox::information(
+        this, tr("DockSight controls"),
+        tr("Video: wheel zooms about the cursor, drag pans (Pan tool, or right/middle button anywhere), "
+           "double-click or F fits, 1 shows 1:1, +/- zoom. Mask tool: left-drag paints a region the "
+           "detectors ignore; Erase removes it; Esc returns to Pan.\n\n"
+           "3-D view: left-drag orbits, right/middle-drag or shift+left-drag pans, wheel zooms; "
+           "the tool bar has preset views.\n\n"
+           "Ctrl+R resets the tracker, Ctrl+S saves a screenshot, Ctrl+Q quits."));
+  });
+  rebuildPluginMenus();
+}
+
+void MainWindow::rebuildPluginMenus() {
+  source_menu_->clear();
+  plugins_menu_->clear();
+  const core::Configuration current = currentConfiguration();
+  if (!registry_) {
+    source_menu_->addAction(tr("(no plugin registry)"))->setEnabled(false);
+    return;
+  }
+  // Live sources (cameras, the simulator) first, then those that play files; what each offers
+  // comes from its metadata's hints.
+  auto* sources = new QActionGroup(source_menu_);
+  for (const bool live : {true, false}) {
+    bool section_started = false;
+    for (const auto* info : registry_->ofKind(core::PluginKind::Source)) {
+      if (info->hints.live != live) continue;
+      if (!section_started && !source_menu_->isEmpty()) source_menu_->addSeparator();
+      section_started = true;
+      addSourceEntry(*info, current, sources);
+    }
+  }
+  if (!registry_->rejected().empty()) {
+    QMenu* rejected = source_menu_->addMenu(tr("Rejected plugins"));
+    for (const auto& plugin : registry_->rejected())
+      rejected->addAction(QStringLiteral("%1: %2").arg(QString::fromStdString(plugin.path),
+                                                       QString::fromStdString(plugin.reason)))
+          ->setEnabled(false);
+  }
+
+  QMenu* detectors = plugins_menu_->addMenu(tr("Detectors"));
+  for (const auto* info : registry_->ofKind(core::PluginKind::Detector)) {
+    const std::string id = info->id;
+    QAction* action = detectors->addAction(pluginLabel(*info));
+    action->setCheckable(true);
+    action->setChecked(std::find(current.detectors.begin(), current.detectors.end(), id) != current.detectors.end());
+    connect(action, &QAction::toggled, this, [this, id](bool on) {
+      changeConfiguration([id, on](core::Configuration& c) {
+        auto& list = c.detectors;
+        list.erase(std::remove(list.begin(), list.end(), id), list.end());
+        if (on) list.push_back(id);
+      });
+    });
+  }
+  const auto addRole = [&](const QString& title, core::PluginKind kind, const std::string& selected,
+                           const QString& none_label, const std::string& none_id,
+                           std::string core::Configuration::*member) {
+    QMenu* menu = plugins_menu_->addMenu(title);
+    auto* group = new QActionGroup(menu);
+    const auto addChoice = [&](const QString& label, const std::string& id) {
+      QAction* action = menu->addAction(label);
+      action->setCheckable(true);
+      action->setChecked(selected == id);
+      group->addAction(action);
+      connect(action, &QAction::triggered, this, [this, id, member] {
+        changeConfiguration([id, member](core::Configuration& c) { c.*member = id; });
+      });
+    };
+    if (!none_label.isEmpty()) addChoice(none_label, none_id);
+    for (const auto* info : registry_->ofKind(kind)) addChoice(pluginLabel(*info), info->id);
+  };
+  addRole(tr("Identifier"), core::PluginKind::Identifier, current.identifier, tr("built-in layout rule"), "",
+          &core::Configuration::identifier);
+  addRole(tr("Solver"), core::PluginKind::Solver, current.solver, QString(), "", &core::Configuration::solver);
+  addRole(tr("Filter"), core::PluginKind::Filter, current.hasFilter() ? current.filter : "none", tr("none"), "none",
+          &core::Configuration::filter);
+}
+
+core::Status MainWindow::runConfiguration(const core::Configuration& configuration) {
+  if (!registry_) {
+    showMessage(tr("no plugin registry"), true);
+    return core::Status::error("no plugin registry");
+  }
+  auto session = PipelineSession::create(registry_, configuration);
+  if (!session) {
+    showMessage(QString::fromStdString(session.error()), true);
+    Q_EMIT sessionFailed(QString::fromStdString(session.error()));
+    return session.status();
+  }
+  return runSession(std::move(session).value());
+}
+
+core::Status MainWindow::runSession(std::unique_ptr<PipelineSession> session) {
+  stopSession();
+  session_ = std::move(session);
+  if (!session_) return core::Status::error("no session");
+  wireSession();
+  const core::Status started = session_->start();
+  if (!started) {
+    showMessage(tr("could not start: %1").arg(QString::fromStdString(started.message())), true);
+    Q_EMIT sessionFailed(QString::fromStdString(started.message()));
+    return started;
+  }
+  const auto& c = session_->configuration();
+  showMessage(tr("running: source %1, solver %2").arg(QString::fromStdString(c.source), QString::fromStdString(c.solver)),
+              false);
+  Q_EMIT sessionStarted();
+  return started;
+}
+
+void MainWindow::stopSession() {
+  dispatcher_->setRunner(nullptr);
+  for (auto& connection : session_connections_) disconnect(connection);
+  session_connections_.clear();
+  if (session_) session_->stop();
+}
+
+void MainWindow::wireSession() {
+  core::PipelineRunner& runner = session_->runner();
+  dispatcher_->setRunner(&runner);
+  session_connections_.push_back(connect(&runner, &core::PipelineRunner::commandFailed, this, [this](const QString& m) {
+    parameters_->showCommandFailure(m);
+    showMessage(m, true);
+  }));
+  session_connections_.push_back(connect(&runner, &core::PipelineRunner::sourceFinished, this,
+                                         [this](const QString& reason) {
+                                           showMessage(tr("source finished: %1").arg(reason), false);
+                                         }));
+
+  video_->setModels(runner.camera(), runner.uuv());
+  video_->view()->setDetectorStyles(detectorStyles(runner.detectorIds()));
+  scene_->setModels(runner.camera(), runner.uuv());
+  tracker_->setModel(runner.uuv());
+  tracker_->clearHistory();
+  plots_->clear();
+  exposure_->setCapabilities(runner.sourceCapabilities());
+  exposure_->setManual(runner.exposureMode() == core::ExposureMode::Manual);
+
+  std::vector<ParameterPanel::OwnerSchema> owners;
+  for (const auto& owner : runner.parameterOwners()) {
+    const core::ParameterSchema* schema = runner.schemaOf(owner);
+    owners.emplace_back(owner, schema ? *schema : core::ParameterSchema{});
+  }
+  parameters_->setSchemas(owners);
+  refreshSlow();
+
+  // A mask drawn for this camera's image size still applies.
+  VideoView* view = video_->view();
+  if (view->ignoreMask().width() == runner.camera().width_px && view->ignoreMask().height() == runner.camera().height_px &&
+      !view->ignoreMask().isEmpty())
+    runner.setIgnoreMask(view->ignoreMask().toPipelineMask());
+  // Later: this may run inside a menu action's own signal, which clearing the menu would delete.
+  QTimer::singleShot(0, this, &MainWindow::rebuildPluginMenus);
+}
+
+DetectorStyles MainWindow::detectorStyles(const std::vector<std::string>& detector_ids) const {
+  DetectorStyles styles;
+  for (const auto& id : detector_ids) {
+    const core::PluginInfo* info = registry_ ? registry_->find(core::PluginKind::Detector, id) : nullptr;
+    styles.add(id, info && !info->hints.colour.empty() ? QColor(QString::fromStdString(info->hints.colour)) : QColor());
+  }
+  return styles;
+}
+
+void MainWindow::onResult(const std::shared_ptr<const core::FrameResult>& result) {
+  if (!result) return;
+  video_->showResult(result);
+  scene_->showResult(*result);
+  tracker_->showResult(*result);
+  exposure_->showResult(*result);
+  plots_->showResult(*result);
+}
+
+void MainWindow::refreshSlow() {
+  if (!session_) return;
+  const core::PipelineRunner& runner = session_->runner();
+  health_->showCounters(runner.counters(), dispatcher_->dispatchRate());
+  for (const auto& owner : parameters_->owners()) {
+    core::ParameterSet values = runner.valuesOf(owner);
+    if (values.empty()) {
+      if (const auto* schema = runner.schemaOf(owner)) values = core::defaults(*schema);
+    }
+    parameters_->setValues(owner, values);
+    if (owner == core::kTrackerOwner)
+      exposure_->setTargetBand(values.getDouble("exposure_low_area_px", 0.0), values.getDouble("exposure_high_area_px", 0.0));
+  }
+}
+
+void MainWindow::addSourceEntry(const core::PluginInfo& info, const core::Configuration& current,
+                                QActionGroup* group) {
+  const std::string id = info.id;
+  const QString label = QString::fromStdString(info.label());
+  if (const core::ParameterSpec* spec = core::findSpec(info.schema, info.hints.menu_choices)) {
+    // One entry per choice of the parameter the hint names (the simulator's scenarios).
+    QMenu* menu = source_menu_->addMenu(label);
+    const QString parameter = QString::fromStdString(spec->name);
+    const auto values = core::ownerValues(current, id, info.schema);
+    const std::string chosen = current.source == id && values ? values->getString(spec->name, "") : std::string();
+    for (const auto& choice : spec->choices) {
+      QAction* action = menu->addAction(QString::fromStdString(choice), this, [this, id, parameter, choice] {
+        changeConfiguration([&](core::Configuration& c) {
+          c.source = id;
+          c.parameters[id].insert(parameter, QString::fromStdString(choice));
+        });
+      });
+      action->setCheckable(true);
+      action->setChecked(chosen == choice);
+      group->addAction(action);
+    }
+    return;
+  }
+  if (!info.hints.input_parameter.empty()) {
+    source_menu_->addAction(tr("%1...").arg(label), this, [this, id] { openInput(id); });
+    return;
+  }
+  QAction* action = source_menu_->addAction(QStringLiteral("%1  —  %2").arg(label, QString::fromStdString(info.description)));
+  action->setCheckable(true);
+  action->setChecked(current.source == id);
+  group->addAction(action);
+  connect(action, &QAction::triggered, this,
+          [this, id] { changeConfiguration([id](core::Configuration& c) { c.source = id; }); });
+}
+
+core::Configuration MainWindow::currentConfiguration() const {
+  if (session_) return session_->configuration();
+  auto defaults = consoleDefaultConfiguration();
+  return defaults ? std::move(defaults).value() : core::Configuration{};
+}
+
+void MainWindow::changeConfiguration(const std::function<void(core::Configuration&)>& change) {
+  core::Configuration configuration = currentConfiguration();
+  change(configuration);
+  (void)runConfiguration(configuration);
+}
+
+void MainWindow::openInput(const std::string& source_id) {
+  const core::PluginInfo* info = registry_ ? registry_->find(core::PluginKind::Source, source_id) : nullptr;
+  if (!info || info->hints.input_parameter.empty()) return;
+  const QString title = tr("Open %1").arg(QString::fromStdString(info->label()));
+  const QString path = info->hints.input_kind == "directory" ? QFileDialog::getExistingDirectory(this, title)
+                                                              : QFileDialog::getOpenFileName(this, title);
+  if (path.isEmpty()) return;
+  const QString parameter = QString::fromStdString(info->hints.input_parameter);
+  changeConfiguration([&](core::Configuration& c) {
+    c.source = source_id;
+    c.parameters[source_id].insert(parameter, path);
+  });
+}
+
+void MainWindow::saveScreenshot() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), QStringLiteral("docksight.png"),
+                                                    tr("PNG images (*.png)"));
+  if (path.isEmpty()) return;
+  if (captureWindow(this).save(path)) showMessage(tr("saved %1").arg(path), false);
+  else showMessage(tr("could not save %1").arg(path), true);
+}
+
+void MainWindow::showMessage(const QString& message, bool error) {
+  message_->setText(message);
+  message_->setStyleSheet(error ? QStringLiteral("color: #d03030") : QString());
+  if (error) std::fprintf(stderr, "docksight: %s\n", message.toLocal8Bit().constData());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  stopSession();
+  event->accept();
+}
+
+}  // namespace docksight::ui
