@@ -21,3 +21,6 @@ add_dependencies(tst_closed_loop docksight_detector_threshold docksight_detector
 docksight_add_qtest(tst_pipeline_runner SOURCES tst_pipeline_runner.cpp LIBRARIES docksight_test_sources TIMEOUT 300)
 add_dependencies(tst_pipeline_runner docksight_detector_threshold docksight_detector_gradient
   docksight_source_simulator docksight_solver_watt_lsq)
+
+# Core and the console name no shipped plugin id and no LED id: plugins are known as data.
+add_test(NAME check_no_plugin_names COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_no_plugin_names.sh ${PROJECT_SOURCE_DIR})
