@@ -6,6 +6,9 @@ foreach(test frame_image ignore_mask log_scale video_view tracker_panel exposure
   docksight_add_qtest(tst_${test} SOURCES tst_${test}.cpp LIBRARIES docksight::ui LABELS gui)
 endforeach()
 add_dependencies(tst_main_window docksight_detector_threshold docksight_detector_gradient)
+# The parameter panel builds an editor for a parameter the fixture plugin declares only in its metadata.
+target_compile_definitions(tst_parameter_panel PRIVATE DOCKSIGHT_FIXTURE_PLUGIN_DIR="${DOCKSIGHT_FIXTURE_PLUGIN_DIR}")
+add_dependencies(tst_parameter_panel docksight_fixture_plugins)
 # Which source takes --input or --scenario is read from the source plugins.
 add_dependencies(tst_console_options docksight_source_simulator docksight_source_sequence)
 

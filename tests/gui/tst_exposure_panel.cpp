@@ -54,6 +54,18 @@ class TestExposurePanel : public QObject {
     QVERIFY2(panel.valueText(QStringLiteral("blob")).contains(where), qPrintable(panel.valueText("blob")));
   }
 
+  // The band shown is the one the frame's controller used, so a live change of it shows.
+  void bandFollowsTheResult() {
+    ui::ExposurePanel panel;
+    core::FrameResult result;
+    result.exposure_band_low_px = 100.0;
+    result.exposure_band_high_px = 250.0;
+    result.blob_area_px = 90.0;
+    panel.showResult(result);
+    QCOMPARE(panel.valueText(QStringLiteral("band")), QStringLiteral("100 – 250 px"));
+    QVERIFY(panel.valueText(QStringLiteral("blob")).contains(QStringLiteral("exposure up")));
+  }
+
   void switchingToManualStartsAtTheAppliedExposure() {
     ui::ExposurePanel panel;
     QSignalSpy mode(&panel, &ui::ExposurePanel::manualModeRequested);

@@ -123,7 +123,7 @@ class TestMainWindow : public QObject {
       std::lock_guard lock(log->mutex);
       grabs_after_close = log->grabs;
     }
-    QTest::qWait(300);
+    QVERIFY(!available.wait(300));  // no result for a while
     QCOMPARE(available.count(), after_close);
     {
       std::lock_guard lock(log->mutex);

@@ -7,6 +7,7 @@
 #include <QLineEdit>
 #include <QSpinBox>
 
+#include "docksight/plugin_registry.hpp"
 #include "docksight/ui/panels/parameter_panel.hpp"
 #include "docksight/ui/panels/parameter_variant.hpp"
 
@@ -54,6 +55,22 @@ class TestParameterPanel : public QObject {
     QCOMPARE(channel->currentText(), QStringLiteral("luminance"));
     QCOMPARE(qobject_cast<QLineEdit*>(panel.editor("threshold", "label"))->text(), QStringLiteral("a"));
     QVERIFY(panel.editor("threshold", "nothing") == nullptr);
+  }
+
+  // A parameter declared only in a plugin's metadata (the fixture's report_gain, which its code
+  // never names) gets its editor from the registry's schema like any other.
+  void metadataOnlyParameterGetsAnEditor() {
+    core::PluginRegistry registry(core::PluginContext{});
+    registry.loadDirectory(DOCKSIGHT_FIXTURE_PLUGIN_DIR);
+    const core::PluginInfo* info = registry.find(core::PluginKind::Detector, "fixture-brightest");
+    QVERIFY(info != nullptr);
+    ui::ParameterPanel panel;
+    panel.setSchemas({{info->id, info->schema}});
+    auto* gain = qobject_cast<QDoubleSpinBox*>(panel.editor(info->id, "report_gain"));
+    QVERIFY(gain != nullptr);
+    QCOMPARE(gain->minimum(), 0.5);
+    QCOMPARE(gain->maximum(), 4.0);
+    QCOMPARE(gain->value(), 1.0);
   }
 
   void editsAreSentTyped_data() {

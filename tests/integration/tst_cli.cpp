@@ -7,6 +7,8 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
+#include <map>
+
 namespace {
 
 struct Run {
@@ -38,7 +40,168 @@ class TestCli final : public QObject {
   void pluginsTable();
   void processRunsWithEitherDetectorAlone_data();
   void processRunsWithEitherDetectorAlone();
+  void pluginsJsonCarriesSchemasAndHints();
+  void simulateWritesASequence();
+  void evalScoresASequence();
+  void singleFrameCarriesNothingBetweenFrames();
+  void sourceShortcutsAreChecked_data();
+  void sourceShortcutsAreChecked();
+
+ private:
+  // A short simulated sequence, written once for the tests that read one.
+  QString sequence();
+  QTemporaryDir work_;
+  QString sequence_;
 };
+
+namespace {
+
+// Results rows by frame number, without the wall-time column latency_us.
+std::map<QString, QByteArray> rowsByFrame(const QString& path) {
+  QFile file(path);
+  if (!file.open(QIODevice::ReadOnly)) return {};
+  const QList<QByteArray> lines = file.readAll().split('\n');
+  const int latency = lines.first().split(',').indexOf("latency_us");
+  std::map<QString, QByteArray> rows;
+  for (qsizetype i = 1; i < lines.size(); ++i) {
+    if (lines[i].isEmpty()) continue;
+    QList<QByteArray> fields = lines[i].split(',');
+    if (latency >= 0 && latency < fields.size()) fields.removeAt(latency);
+    rows[QString::fromLatin1(fields.first())] = fields.join(',');
+  }
+  return rows;
+}
+
+}  // namespace
+
+QString TestCli::sequence() {
+  if (!sequence_.isEmpty()) return sequence_;
+  const QString directory = work_.filePath("static-seq");
+  const Run run = runCli({"simulate", "--scenario", "static", "--frames", "12", "--seed", "3", "--out", directory});
+  if (run.exit_code != 0) qWarning("simulate failed: %s", run.err.constData());
+  sequence_ = directory;
+  return sequence_;
+}
+
+void TestCli::simulateWritesASequence() {
+  const QString directory = sequence();
+  for (const char* name : {"camera.json", "uuv.json", "frames.csv", "truth.csv", "frames/000000.png", "frames/000011.png"})
+    QVERIFY2(QFile::exists(directory + "/" + name), name);
+  QVERIFY(!QFile::exists(directory + "/frames/000012.png"));
+  QFile truth(directory + "/truth.csv");
+  QVERIFY(truth.open(QIODevice::ReadOnly));
+  QVERIFY(truth.readLine().startsWith("frame,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg"));
+  // A directory that already holds a sequence is not written over; bad options are refused.
+  const Run again = runCli({"simulate", "--scenario", "static", "--frames", "2", "--out", directory});
+  QVERIFY(again.exit_code != 0);
+  QVERIFY2(!again.err.isEmpty(), "no reason given");
+  const Run no_out = runCli({"simulate", "--scenario", "static"});
+  QCOMPARE(no_out.exit_code, 2);
+  const Run bad_seed = runCli({"simulate", "--seed", "minus one", "--out", work_.filePath("x")});
+  QCOMPARE(bad_seed.exit_code, 2);
+  QVERIFY(bad_seed.err.contains("--seed"));
+}
+
+void TestCli::evalScoresASequence() {
+  const QString json = work_.filePath("eval.json");
+  const Run run = runCli({"eval", "--input", sequence(), "--json", json});
+  QVERIFY2(run.exit_code == 0, run.err.constData());
+  QVERIFY(run.out.contains("single frame"));
+  QVERIFY(run.out.contains("Table 1"));
+  QFile file(json);
+  QVERIFY(file.open(QIODevice::ReadOnly));
+  const QJsonObject root = QJsonDocument::fromJson(file.readAll()).object();
+  QCOMPARE(root.value("solver").toString(), QStringLiteral("watt-lsq"));
+  QVERIFY(root.value("detection").toObject().contains("identification_accuracy"));
+  QCOMPARE(root.value("detection").toObject().value("frames").toInt(), 12);
+  const Run tracking = runCli({"eval", "--input", sequence(), "--tracking"});
+  QVERIFY2(tracking.exit_code == 0, tracking.err.constData());
+  QVERIFY(tracking.out.contains("tracking"));
+  const Run both = runCli({"eval", "--input", sequence(), "--tracking", "--single-frame"});
+  QCOMPARE(both.exit_code, 2);
+  const Run no_truth = runCli({"eval", "--input", work_.path()});
+  QVERIFY(no_truth.exit_code != 0);
+}
+
+// --single-frame solves every frame alone: the rows of frames 6-11 are the same whether the
+// run starts at frame 0 or at frame 6.
+void TestCli::singleFrameCarriesNothingBetweenFrames() {
+  const QString whole = work_.filePath("whole.csv");
+  const QString tail = work_.filePath("tail.csv");
+  const QString config = work_.filePath("start6.json");
+  QFile file(config);
+  QVERIFY(file.open(QIODevice::WriteOnly));
+  file.write(R"({"parameters": {"sequence": {"start_frame": 6}}})");
+  file.close();
+  const Run first = runCli({"process", "--input", sequence(), "--single-frame", "--out", whole});
+  QVERIFY2(first.exit_code == 0, first.err.constData());
+  const Run second = runCli({"process", "--input", sequence(), "--config", config, "--single-frame", "--out", tail});
+  QVERIFY2(second.exit_code == 0, second.err.constData());
+  const auto a = rowsByFrame(whole);
+  const auto b = rowsByFrame(tail);
+  QCOMPARE(a.size(), std::size_t{12});
+  QCOMPARE(b.size(), std::size_t{6});
+  int posed = 0;
+  for (const auto& [frame, row] : b) {
+    QVERIFY2(a.count(frame) == 1, qPrintable(frame));
+    QCOMPARE(row, a.at(frame));
+    QVERIFY(row.contains(",single_frame,"));
+    posed += row.split(',').at(4) != "nan";
+  }
+  QVERIFY2(posed > 0, "no frame of the static scene was posed");
+}
+
+void TestCli::sourceShortcutsAreChecked_data() {
+  QTest::addColumn<QStringList>("arguments");
+  QTest::addColumn<QString>("reason");
+  QTest::newRow("missing input") << QStringList{"--input", "/nonexistent/recording"} << "no such file or directory";
+  QTest::newRow("scenario on a recording") << QStringList{"--input", "@sequence", "--scenario", "barge"}
+                                           << "--scenario applies to sources that take it (simulator)";
+  QTest::newRow("input with a live source") << QStringList{"--input", "@sequence", "--source", "simulator"}
+                                            << "not opened from a path";
+  QTest::newRow("seed not a number") << QStringList{"--source", "simulator", "--seed", "abc"} << "whole number";
+  QTest::newRow("seed below the schema's minimum") << QStringList{"--source", "simulator", "--seed", "-4"}
+                                                   << "below the minimum";
+}
+
+void TestCli::sourceShortcutsAreChecked() {
+  QFETCH(QStringList, arguments);
+  QFETCH(QString, reason);
+  arguments.replaceInStrings("@sequence", sequence());
+  const Run run = runCli(QStringList{"process", "--out", work_.filePath("refused.csv")} + arguments);
+  QVERIFY(run.exit_code != 0);
+  QVERIFY2(QString::fromUtf8(run.err).contains(reason), run.err.constData());
+}
+
+// Every plugin's whole schema and its hints are listed; a parameter the fixture declares only
+// in its metadata is among them.
+void TestCli::pluginsJsonCarriesSchemasAndHints() {
+  const Run run = runCli({"plugins", "--json"});
+  QCOMPARE(run.exit_code, 0);
+  const QJsonArray plugins = QJsonDocument::fromJson(run.out).object().value("plugins").toArray();
+  QStringList with_input;
+  for (const auto& plugin : plugins) {
+    const QJsonObject object = plugin.toObject();
+    QVERIFY(object.value("hints").isObject());
+    for (const auto& parameter : object.value("parameters").toArray()) {
+      const QJsonObject spec = parameter.toObject();
+      QVERIFY(!spec.value("name").toString().isEmpty());
+      QVERIFY(!spec.value("type").toString().isEmpty());
+      QVERIFY(spec.contains("default"));
+      QVERIFY2(!spec.value("help").toString().isEmpty(), qPrintable(spec.value("name").toString()));
+      if (spec.value("type").toString() == "choice") QVERIFY(!spec.value("choices").toArray().isEmpty());
+    }
+    if (object.value("hints").toObject().contains("input")) with_input << object.value("id").toString();
+  }
+  QCOMPARE(with_input, QStringList{"sequence"});
+  const Run fixtures = runCli({"plugins", "--json", "--plugin-dir", DOCKSIGHT_BINARY_DIR "/tests/fixture-plugins"});
+  const QJsonObject fixture = QJsonDocument::fromJson(fixtures.out).object().value("plugins").toArray().first().toObject();
+  bool found = false;
+  for (const auto& parameter : fixture.value("parameters").toArray())
+    found = found || parameter.toObject().value("name").toString() == "report_gain";
+  QVERIFY(found);
+  QCOMPARE(fixture.value("hints").toObject().value("colour").toString(), QStringLiteral("#ff00ff"));
+}
 
 void TestCli::processRunsWithEitherDetectorAlone_data() {
   QTest::addColumn<QString>("detectors");

@@ -99,6 +99,18 @@ int tracksAwayFromLeds(const FrameResult& result, double radius_px) {
   return away;
 }
 
+// Identities whose detection is not within `radius_px` of the true pixel of the LED they name,
+// and how many identities there were.
+std::pair<int, int> wrongIdentities(const FrameResult& result, double radius_px) {
+  int wrong = 0;
+  for (const auto& identity : result.identities) {
+    const auto& d = result.detections[identity.detection_index];
+    const auto& led = result.frame->truth->leds[identity.led_index];
+    wrong += !(led.visible && std::hypot(d.centroid_px.x - led.pixel.x(), d.centroid_px.y - led.pixel.y()) <= radius_px);
+  }
+  return {wrong, static_cast<int>(result.identities.size())};
+}
+
 }  // namespace
 
 class TestClosedLoop final : public QObject {
@@ -127,16 +139,34 @@ void TestClosedLoop::dockingApproachAt20mDepth() {
   QVERIFY(*initializing < *acquiring && *acquiring < *tracking);
 
   std::size_t tracking_frames = 0, in_band = 0;
-  QString outside;
+  int identities = 0, wrong = 0, wrong_three = 0;
+  std::size_t checked_frames = 0;
+  QString outside, misnamed;
   for (std::size_t i = *tracking; i < run.results.size(); ++i) {
     const FrameResult& r = run.results[i];
     QVERIFY2(r.state == TrackerState::Tracking, qPrintable(QString("left Tracking at frame %1\n").arg(i) + stateTrace(run)));
     ++tracking_frames;
+    // Identities name the right LEDs: each identified detection lies on its LED's true pixel
+    // whenever four or more are identified. Three LEDs can be fitted by a wrong assignment;
+    // those are counted, not yet refused.
+    const auto [frame_wrong, frame_identities] = wrongIdentities(r, 3.0);
+    identities += frame_identities;
+    if (frame_identities >= 4) {
+      ++checked_frames;
+      wrong += frame_wrong;
+      if (frame_wrong > 0) misnamed += QString(" %1").arg(i);
+    } else {
+      wrong_three += frame_wrong;
+    }
     const bool inside = r.blob_area_px >= run.target_low_px && r.blob_area_px <= run.target_high_px;
     in_band += inside;
     if (!inside) outside += QString(" %1:%2px@%3us").arg(i).arg(r.blob_area_px).arg(r.exposure_us);
   }
   qInfo("outside the band (frame:area@exposure):%s", qPrintable(outside));
+  qInfo("identities: %d in %zu tracking frames, %zu of them with 4+ LEDs; wrong: %d with 4+ LEDs, %d with fewer",
+        identities, tracking_frames, checked_frames, wrong, wrong_three);
+  QVERIFY2(wrong == 0, qPrintable("frames with 4+ LEDs and a wrong identity:" + misnamed));
+  QVERIFY(checked_frames > 0);  // the check saw frames to check
   const double band_fraction = static_cast<double>(in_band) / static_cast<double>(tracking_frames);
   qInfo("tracking frames %zu, blob in band [%.0f, %.0f] px: %.1f %%", tracking_frames, run.target_low_px,
         run.target_high_px, 100.0 * band_fraction);

@@ -4,7 +4,8 @@
 
 #include <atomic>
 #include <chrono>
-#include <thread>
+#include <condition_variable>
+#include <mutex>
 
 #include <QJsonObject>
 #include <QSignalSpy>
@@ -68,17 +69,17 @@ void TestPipelineRunner::runsToTheEndAndKeepsEveryEvent() {
 
   // Lockstep: a frame is rendered only once the previous one is processed. The runner drops
   // frames whenever processing falls behind, and on a slow (sanitizer) build it would otherwise
-  // process too few of the 80 frames for the tracker to leave Initializing at all.
+  // process too few of the 80 frames for the tracker to leave Initializing at all. The source
+  // waits for the runner's own signal that a result is ready, not on a timer.
+  std::mutex processed_mutex;
+  std::condition_variable processed;
   std::atomic<PipelineRunner*> running{nullptr};
-  const auto lockstep = [&running](std::size_t frame_index, double, SceneConditions&) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while (PipelineRunner* runner = running.load()) {
-      if (runner->counters().frames_processed >= frame_index || !runner->isRunning() ||
-          std::chrono::steady_clock::now() > deadline) {
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
+  const auto lockstep = [&](std::size_t frame_index, double, SceneConditions&) {
+    std::unique_lock lock(processed_mutex);
+    processed.wait_for(lock, std::chrono::seconds(60), [&] {
+      PipelineRunner* runner = running.load();
+      return !runner || !runner->isRunning() || runner->counters().frames_processed >= frame_index;
+    });
   };
   PipelineComponents components;
   components.source = {"scripted-simulator",
@@ -98,6 +99,16 @@ void TestPipelineRunner::runsToTheEndAndKeepsEveryEvent() {
   PipelineRunner runner(std::move(pipeline).value());
   QSignalSpy results(&runner, &PipelineRunner::resultAvailable);
   QSignalSpy finished(&runner, &PipelineRunner::sourceFinished);
+  // On the processing thread: take the result (which re-arms the notification for the next
+  // one) and wake the source.
+  QObject::connect(
+      &runner, &PipelineRunner::resultAvailable, &runner,
+      [&] {
+        (void)runner.latestResult();
+        std::lock_guard lock(processed_mutex);
+        processed.notify_all();
+      },
+      Qt::DirectConnection);
   running = &runner;
   QVERIFY(runner.start());
   // The source may end before this line; count the signal rather than wait for another.
@@ -106,8 +117,12 @@ void TestPipelineRunner::runsToTheEndAndKeepsEveryEvent() {
   // The last frame is processed before the processing thread ends.
   QTRY_COMPARE_WITH_TIMEOUT(runner.counters().frames_processed + runner.counters().frames_dropped,
                             runner.counters().frames_acquired, 10000);
+  {
+    std::lock_guard lock(processed_mutex);
+    running = nullptr;
+  }
+  processed.notify_all();
   runner.stop();
-  running = nullptr;
   QVERIFY(!runner.isRunning());
   const RunnerCounters counters = runner.counters();
   QCOMPARE(counters.frames_acquired, std::uint64_t{80});
@@ -129,7 +144,7 @@ void TestPipelineRunner::runsToTheEndAndKeepsEveryEvent() {
   QVERIFY(runner.eventsSince(cursor).empty());  // nothing new past the cursor
   const auto latest = runner.latestResult();
   QVERIFY(latest);
-  QVERIFY(latest->sequence <= 79);
+  QCOMPARE(latest->sequence, std::uint64_t{79});  // nothing dropped: the newest result is the last frame
 }
 
 QTEST_GUILESS_MAIN(TestPipelineRunner)

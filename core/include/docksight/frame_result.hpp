@@ -51,6 +51,9 @@ struct FrameResult final {
   std::optional<double> exposure_command_us;  // what the tracker asked for next
   std::optional<double> gain_command_db;
   double blob_area_px = 0.0;           // largest tracked blob, the exposure controller's input
+  // The exposure controller's target band for that blob; both 0 when no tracker ran.
+  double exposure_band_low_px = 0.0;
+  double exposure_band_high_px = 0.0;
 
   std::vector<StageTiming> timings;
 

@@ -341,6 +341,8 @@ void Pipeline::track(const Frame& frame, FrameResult& result, StageLog& log) {
   result.state = tracked.state;
   result.tracks = tracked.tracks;
   result.blob_area_px = tracked.blob_area_px;
+  result.exposure_band_low_px = tracker_->exposureController().targetLowAreaPx();
+  result.exposure_band_high_px = tracker_->exposureController().targetHighAreaPx();
   result.exposure_command_us = tracked.exposure_command_us;
   for (auto& event : tracked.events) log.event(std::move(event));
   next_regions_ = tracked.regions_of_interest;

@@ -40,6 +40,7 @@ class TestModelFiles final : public QObject {
   void badUuv_data();
   void badUuv();
   void uuvDefaults();
+  void homingLed();
   void saveIsAtomic();
 };
 
@@ -135,6 +136,10 @@ void TestModelFiles::badUuv_data() {
   QTest::newRow("unknown led key") << QByteArray(R"({"leds": [{"id": "a", "position_m": [0,0,0], "size": 1}]})") << "leds[0]: unknown key 'size'";
   QTest::newRow("negative hull") << QByteArray(R"({"leds": [{"id": "a", "position_m": [0,0,0]}], "hull": {"length_m": -1, "radius_m": 0.1}})") << "'length_m'";
   QTest::newRow("comma in id") << QByteArray(R"({"leds": [{"id": "a,b", "position_m": [0,0,0]}]})") << "'id'";
+  QTest::newRow("homing led not an led") << QByteArray(R"({"leds": [{"id": "a", "position_m": [0,0,0]}], "homing_led": "b"})")
+                                         << "homing_led 'b'";
+  QTest::newRow("homing led not a string") << QByteArray(R"({"leds": [{"id": "a", "position_m": [0,0,0]}], "homing_led": 1})")
+                                           << "'homing_led'";
 }
 
 void TestModelFiles::badUuv() {
@@ -153,6 +158,24 @@ void TestModelFiles::uuvDefaults() {
   QVERIFY(uuv->leds[0].colour == LedColour::White);
   QVERIFY(uuv->leds[0].flash_code.empty());
   QVERIFY(uuv->leds[0].isOnInFrame(3));
+}
+
+// Homing steers on the named LED, else on the most forward one; the name survives a save.
+void TestModelFiles::homingLed() {
+  QTemporaryDir dir;
+  const QByteArray leds = R"("leds": [{"id": "tail", "position_m": [-0.5, 0, 0]}, {"id": "bow", "position_m": [0.8, 0, 0]},
+                                      {"id": "mast", "position_m": [0.1, 0, -0.3]}])";
+  const auto unnamed = loadUuvModel(writeText(dir, "a.json", "{" + leds + "}"));
+  QVERIFY(unnamed);
+  QCOMPARE(unnamed->homingLedIndex(), std::size_t{1});
+  const auto named = loadUuvModel(writeText(dir, "b.json", "{" + leds + R"(, "homing_led": "mast"})"));
+  QVERIFY2(named, named.isOk() ? "" : named.error().c_str());
+  QCOMPARE(named->homingLedIndex(), std::size_t{2});
+  const std::string saved = dir.filePath("saved.json").toStdString();
+  QVERIFY(saveUuvModel(saved, named.value()));
+  const auto back = loadUuvModel(saved);
+  QVERIFY(back);
+  QCOMPARE(back->homing_led_id, std::string("mast"));
 }
 
 void TestModelFiles::saveIsAtomic() {

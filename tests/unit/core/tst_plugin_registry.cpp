@@ -6,7 +6,11 @@
 #include <QJsonObject>
 #include <opencv2/core.hpp>
 
+#include "docksight/config.hpp"
+#include "docksight/io/model_files.hpp"
+#include "docksight/pipeline/pipeline.hpp"
 #include "docksight/plugin_registry.hpp"
+#include "shipped_configuration.hpp"
 
 using namespace docksight::core;
 
@@ -35,6 +39,9 @@ class TestPluginRegistry final : public QObject {
   void unknownIdsAreErrors();
   void metadataChecks_data();
   void metadataChecks();
+  void hintChecks_data();
+  void hintChecks();
+  void metadataOnlyParameterReachesEveryHost();
   void missingDirectoryIsReported();
   void defaultDirectoryIsBesideTheExecutable();
 };
@@ -47,8 +54,10 @@ void TestPluginRegistry::loadsTheGoodFixture() {
   QCOMPARE(info.id, std::string("fixture-brightest"));
   QVERIFY(info.kind == PluginKind::Detector);
   QCOMPARE(info.version, std::string("1.2.3"));
-  QCOMPARE(info.schema.size(), std::size_t{1});
+  QCOMPARE(info.schema.size(), std::size_t{2});
   QCOMPARE(info.schema[0].name, std::string("min_peak"));
+  QCOMPARE(info.label(), std::string("Brightest pixel"));
+  QCOMPARE(info.hints.colour, std::string("#ff00ff"));
   QVERIFY(QString::fromStdString(info.path).endsWith("libfixture_good.so"));
 }
 
@@ -129,6 +138,109 @@ void TestPluginRegistry::metadataChecks() {
     QVERIFY(!info);
     QVERIFY2(QString::fromStdString(info.error()).contains(reason), info.error().c_str());
   }
+}
+
+void TestPluginRegistry::hintChecks_data() {
+  QTest::addColumn<QByteArray>("kind");
+  QTest::addColumn<QByteArray>("hints");
+  QTest::addColumn<QString>("reason");  // empty: accepted
+  QTest::newRow("source input") << QByteArray("source")
+                                << QByteArray(R"({"label": "Files", "input": {"parameter": "path", "kind": "directory"}})") << "";
+  QTest::newRow("source live, menu, command line")
+      << QByteArray("source") << QByteArray(R"({"live": true, "menu_choices": "mode", "command_line": ["mode"]})") << "";
+  QTest::newRow("detector colour") << QByteArray("detector") << QByteArray(R"({"colour": "#12abEF"})") << "";
+  QTest::newRow("bad colour") << QByteArray("detector") << QByteArray(R"({"colour": "green"})") << "#rrggbb";
+  QTest::newRow("colour on a source") << QByteArray("source") << QByteArray(R"({"colour": "#00ff00"})") << "detector plugins only";
+  QTest::newRow("input on a detector") << QByteArray("detector")
+                                       << QByteArray(R"({"input": {"parameter": "path", "kind": "file"}})") << "source plugins only";
+  QTest::newRow("input names no parameter") << QByteArray("source")
+                                            << QByteArray(R"({"input": {"parameter": "where", "kind": "file"}})") << "'where'";
+  QTest::newRow("input kind") << QByteArray("source") << QByteArray(R"({"input": {"parameter": "path", "kind": "socket"}})")
+                              << "\"directory\" or \"file\"";
+  QTest::newRow("menu on a string") << QByteArray("source") << QByteArray(R"({"menu_choices": "path"})") << "string parameter";
+  QTest::newRow("command line names nothing") << QByteArray("source") << QByteArray(R"({"command_line": ["speed"]})")
+                                              << "'speed'";
+  QTest::newRow("unknown hint") << QByteArray("source") << QByteArray(R"({"icon": "x.png"})") << "unknown key 'icon'";
+  QTest::newRow("not an object") << QByteArray("source") << QByteArray(R"(["live"])") << "must be an object";
+}
+
+void TestPluginRegistry::hintChecks() {
+  QFETCH(QByteArray, kind);
+  QFETCH(QByteArray, hints);
+  QFETCH(QString, reason);
+  const QByteArray meta = R"({"id": "ok", "kind": ")" + kind + R"(", "version": "1.0.0", "api_version": 1,
+      "description": "d", "hints": )" + hints + R"(, "parameters": [
+      {"name": "path", "type": "string", "default": ""},
+      {"name": "mode", "type": "choice", "default": "a", "choices": ["a", "b"]}]})";
+  const char* iid = kind == "source" ? DOCKSIGHT_FRAME_SOURCE_IID : DOCKSIGHT_LED_DETECTOR_IID;
+  const auto info = pluginInfoFromMetadata(qtMetadata(iid, meta), "x.so");
+  if (reason.isEmpty()) {
+    QVERIFY2(info, info.isOk() ? "" : info.error().c_str());
+    // What the metadata says is what a host reads back.
+    QCOMPARE(QJsonDocument(pluginHintsToJson(info->hints)).toJson(QJsonDocument::Compact),
+             QJsonDocument::fromJson(hints).toJson(QJsonDocument::Compact));
+  } else {
+    QVERIFY(!info);
+    QVERIFY2(QString::fromStdString(info.error()).contains(reason), info.error().c_str());
+  }
+}
+
+// A parameter written only into a plugin's metadata (the fixture's code never names
+// report_gain) is checked by configuration validation, accepted by the stage schedule and
+// routed by the pipeline like any other, with no other change.
+void TestPluginRegistry::metadataOnlyParameterReachesEveryHost() {
+  PluginRegistry registry(PluginContext{});
+  registry.loadDirectory(DOCKSIGHT_FIXTURE_PLUGIN_DIR);
+  const PluginInfo* info = registry.find(PluginKind::Detector, "fixture-brightest");
+  QVERIFY(info);
+  QVERIFY(findSpec(info->schema, "report_gain"));
+
+  Configuration configuration = docksight::fixtures::shippedConfiguration();
+  configuration.detectors = {"fixture-brightest"};
+  configuration.source.clear();
+  configuration.solver.clear();
+  configuration.parameters["fixture-brightest"] = QJsonObject{{"report_gain", 9.0}};
+  const auto refused = ownerValues(configuration, "fixture-brightest", info->schema);
+  QVERIFY(!refused);
+  QVERIFY2(QString::fromStdString(refused.error()).contains("report_gain"), refused.error().c_str());
+  configuration.parameters["fixture-brightest"] = QJsonObject{{"report_gain", 2.5}};
+  configuration.schedule = QJsonDocument::fromJson(R"({"by": "separation_px", "stages": [
+      {"until": 50, "parameters": {"fixture-brightest.report_gain": 1.5}},
+      {"parameters": {"fixture-brightest.report_gain": 3}}]})").object();
+  configuration.schedule_from_defaults = false;
+
+  auto detector = registry.createDetector("fixture-brightest");
+  QVERIFY(detector);
+  PipelineComponents components;
+  components.detectors.push_back({"fixture-brightest", std::move(detector).value(), info->schema});
+  auto camera = loadCameraModel(DOCKSIGHT_RESOURCE_DIR "/models/camera-696x520.json");
+  auto uuv = loadUuvModel(DOCKSIGHT_RESOURCE_DIR "/models/iver2-5led.json");
+  QVERIFY(camera && uuv);
+  components.camera = camera.value();
+  components.uuv = uuv.value();
+  auto pipeline = Pipeline::fromComponents(std::move(components), configuration);
+  QVERIFY2(pipeline, pipeline.isOk() ? "" : pipeline.error().c_str());
+  QCOMPARE(pipeline.value()->valuesOf("fixture-brightest").getDouble("report_gain", 0.0), 2.5);
+  QVERIFY(pipeline.value()->setParameter("fixture-brightest", "report_gain", 3.5));
+  QCOMPARE(pipeline.value()->valuesOf("fixture-brightest").getDouble("report_gain", 0.0), 3.5);
+  const Status out_of_range = pipeline.value()->setParameter("fixture-brightest", "report_gain", 40.0);
+  QVERIFY(!out_of_range);
+  QVERIFY(QString::fromStdString(out_of_range.message()).contains("report_gain"));
+  QCOMPARE(pipeline.value()->valuesOf("fixture-brightest").getDouble("report_gain", 0.0), 3.5);
+
+  // The same schedule with a value out of the metadata's range is refused when built.
+  configuration.schedule = QJsonDocument::fromJson(R"({"by": "separation_px", "stages": [
+      {"parameters": {"fixture-brightest.report_gain": 30}}]})").object();
+  PipelineComponents again;
+  auto second = registry.createDetector("fixture-brightest");
+  QVERIFY(second);
+  again.detectors.push_back({"fixture-brightest", std::move(second).value(), info->schema});
+  again.camera = camera.value();
+  again.uuv = uuv.value();
+  const auto bad_schedule = Pipeline::fromComponents(std::move(again), configuration);
+  QVERIFY(!bad_schedule);
+  QVERIFY2(QString::fromStdString(bad_schedule.error()).contains("fixture-brightest.report_gain"),
+           bad_schedule.error().c_str());
 }
 
 void TestPluginRegistry::missingDirectoryIsReported() {

@@ -253,31 +253,31 @@ void TestLedAssignment::identifiesPartialViewsWithNoiseAndFalseDetection() {
 
 void TestLedAssignment::hullHidesFarFin_data() {
   QTest::addColumn<double>("yaw_off_deg");
-  QTest::addColumn<int>("expected");  // core::LedVisibility of the port fin
-  QTest::newRow("nose-on") << 0.0 << static_cast<int>(core::LedVisibility::Visible);
-  QTest::newRow("yawed 60") << 60.0 << static_cast<int>(core::LedVisibility::Hidden);
-  QTest::newRow("yawed -60") << -60.0 << static_cast<int>(core::LedVisibility::Visible);
+  QTest::addColumn<int>("port");       // core::LedVisibility of the port fin
+  QTest::addColumn<int>("starboard");  // and of the starboard fin
+  const int visible = static_cast<int>(core::LedVisibility::Visible);
+  const int hidden = static_cast<int>(core::LedVisibility::Hidden);
+  QTest::newRow("nose-on") << 0.0 << visible << visible;
+  // Yaw above nose-on turns the starboard side away from the camera: its fin is behind the hull.
+  QTest::newRow("yawed 60") << 60.0 << visible << hidden;
+  QTest::newRow("yawed -60") << -60.0 << hidden << visible;
 }
 
 void TestLedAssignment::hullHidesFarFin() {
-  // Yawed to starboard-forward (yaw above nose-on), the port fin is behind the hull.
   QFETCH(double, yaw_off_deg);
-  QFETCH(int, expected);
+  QFETCH(int, port);
+  QFETCH(int, starboard);
   const core::CameraModel camera = test::pinholeCamera();
   const core::UuvModel uuv = fiveLedUuv();
   const core::Pose pose = makePose(6.0, 0.0, 0.0, 0.0, 0.0, 180.0 + yaw_off_deg);
   const Eigen::Vector3d camera_in_body = pose.rotation().transpose() * (-pose.position_m);
-  const std::size_t port = *uuv.indexOf("fin_port");
-  const std::size_t starboard = *uuv.indexOf("fin_starboard");
-  const auto p = core::predictLed(pose, uuv.leds[port], uuv.hull, camera, camera_in_body, 0.02, 3.0);
-  const auto s = core::predictLed(pose, uuv.leds[starboard], uuv.hull, camera, camera_in_body, 0.02, 3.0);
+  const auto p = core::predictLed(pose, uuv.leds[*uuv.indexOf("fin_port")], uuv.hull, camera, camera_in_body, 0.02, 3.0);
+  const auto s =
+      core::predictLed(pose, uuv.leds[*uuv.indexOf("fin_starboard")], uuv.hull, camera, camera_in_body, 0.02, 3.0);
   QVERIFY(p.pixel.has_value());
-  // The two side fins swap roles with the sign of the yaw: one is hidden only when the other is not.
-  const bool p_hidden = p.visibility == core::LedVisibility::Hidden;
-  const bool s_hidden = s.visibility == core::LedVisibility::Hidden;
-  QVERIFY(!(p_hidden && s_hidden));
-  if (expected == static_cast<int>(core::LedVisibility::Hidden)) QVERIFY(p_hidden || s_hidden);
-  else if (yaw_off_deg == 0.0) QCOMPARE(static_cast<int>(p.visibility), expected);
+  QVERIFY(s.pixel.has_value());
+  QCOMPARE(static_cast<int>(p.visibility), port);
+  QCOMPARE(static_cast<int>(s.visibility), starboard);
 }
 
 void TestLedAssignment::rejectsBadOptions() {

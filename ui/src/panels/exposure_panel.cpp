@@ -187,6 +187,10 @@ void ExposurePanel::showResult(const core::FrameResult& result) {
   applied_->setText(microseconds(result.exposure_us));
   applied_gain_->setText(QStringLiteral("%1 dB").arg(result.gain_db, 0, 'f', 1));
   command_->setText(result.exposure_command_us ? microseconds(*result.exposure_command_us) : tr("hold"));
+  // The band in force is the controller's, and a live change of it shows with the next frame.
+  if (result.exposure_band_high_px > 0.0 &&
+      (result.exposure_band_low_px != band_low_px_ || result.exposure_band_high_px != band_high_px_))
+    setTargetBand(result.exposure_band_low_px, result.exposure_band_high_px);
   if (result.blob_area_px > 0.0) {
     const bool inside = result.blob_area_px >= band_low_px_ && result.blob_area_px <= band_high_px_;
     const QString where = band_high_px_ <= 0.0 ? QString()

@@ -14,7 +14,6 @@
 #include <QMessageBox>
 #include <QStatusBar>
 
-#include "docksight/parameter_owners.hpp"
 #include "docksight/ui/shell/console_options.hpp"
 #include "docksight/ui/panels/exposure_panel.hpp"
 #include "docksight/ui/shell/health_bar.hpp"
@@ -334,8 +333,6 @@ void MainWindow::refreshSlow() {
       if (const auto* schema = runner.schemaOf(owner)) values = core::defaults(*schema);
     }
     parameters_->setValues(owner, values);
-    if (owner == core::kTrackerOwner)
-      exposure_->setTargetBand(values.getDouble("exposure_low_area_px", 0.0), values.getDouble("exposure_high_area_px", 0.0));
   }
 }
 

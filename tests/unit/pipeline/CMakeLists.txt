@@ -1,0 +1,2 @@
+# Unit tests of the per-frame path.
+docksight_add_qtest(tst_pipeline SOURCES tst_pipeline.cpp)
