@@ -1,6 +1,6 @@
 // Microseconds per pose solve for 3, 4 and 5 LEDs on the same exact synthetic inputs:
 // Annex A (watt-lsq) from the previous frame's pose, the maximum-likelihood refinement, the
-// full watt-lsq solve, and OpenCV's SQPnP, EPnP and iterative solvePnP on the same (P, Q).
+// full watt-lsq plugin's solve, and OpenCV's SQPnP, EPnP and iterative solvePnP on the same (P, Q).
 // Per P3P call: enumerateP3P (both overloads) against cv::solveP3P (AP3P and P3P) on two of
 // the three-LED groups the identification tries (group 0: nose and two fins; 1: three fins).
 #include <benchmark/benchmark.h>
@@ -12,7 +12,7 @@
 #include "docksight/pose/p3p.hpp"
 #include "docksight/pose/pose_observations.hpp"
 #include "docksight/pose/pose_refinement.hpp"
-#include "docksight/pose/watt_lsq_pose.hpp"
+#include "docksight/plugin_registry.hpp"
 #include "docksight/pose/watt_lsq_solver.hpp"
 #include "docksight/units.hpp"
 
@@ -90,13 +90,27 @@ void refinement(benchmark::State& state) {
   state.counters["iterations"] = iterations;
 }
 
+// The watt-lsq plugin as the pipeline runs it: made by the registry, its parameters at their
+// metadata defaults but `refine`.
 void wattLsqFullSolve(benchmark::State& state) {
   Scene s = makeScene(static_cast<std::size_t>(state.range(0)));
   s.input.prior = s.previous;
-  core::WattLsqPoseOptions options;
-  options.refine = state.range(1) != 0;
+  core::PluginRegistry registry(core::PluginContext{});
+  registry.loadDirectory(core::PluginRegistry::defaultPluginDirectory());
+  auto solver = registry.createSolver("watt-lsq");
+  if (!solver) {
+    state.SkipWithError(solver.error().c_str());
+    return;
+  }
+  const core::PluginInfo* info = registry.find(core::PluginKind::Solver, "watt-lsq");
+  core::ParameterSet parameters = core::defaults(info->schema);
+  parameters.set("refine", state.range(1) != 0);
+  if (auto status = solver.value()->setParameters(parameters); !status) {
+    state.SkipWithError(status.message().c_str());
+    return;
+  }
   for (auto _ : state) {
-    auto r = core::solveWattLsqPose(s.input, options);
+    auto r = solver.value()->solve(s.input);
     benchmark::DoNotOptimize(r);
   }
 }
