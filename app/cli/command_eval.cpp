@@ -10,8 +10,8 @@
 #include <QJsonObject>
 
 #include "commands.hpp"
-#include "docksight/parameter_owners.hpp"
 #include "docksight/io/json_file.hpp"
+#include "docksight/parameter_owners.hpp"
 #include "docksight/pose/pose_error_statistics.hpp"
 #include "pipeline_setup.hpp"
 

@@ -10,15 +10,15 @@
 #include <QCommandLineParser>
 #include <QTimer>
 
-#include "docksight/ui/shell/console_options.hpp"
-#include "docksight/ui/shell/main_window.hpp"
 #include "docksight/ui/session/pipeline_session.hpp"
 #include "docksight/ui/session/result_dispatcher.hpp"
 #include "docksight/ui/session/result_summary.hpp"
+#include "docksight/ui/shell/console_options.hpp"
+#include "docksight/ui/shell/main_window.hpp"
 #include "docksight/ui/shell/surface_format.hpp"
+#include "docksight/ui/shell/window_capture.hpp"
 #include "docksight/ui/video/video_panel.hpp"
 #include "docksight/ui/video/video_view.hpp"
-#include "docksight/ui/shell/window_capture.hpp"
 
 namespace {
 

@@ -7,14 +7,14 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
-#include "docksight/ui/shell/console_options.hpp"
-#include "docksight/ui/shell/main_window.hpp"
-#include "docksight/ui/session/result_dispatcher.hpp"
 #include "docksight/ui/scene/scene_panel.hpp"
 #include "docksight/ui/scene/scene_view.hpp"
+#include "docksight/ui/session/result_dispatcher.hpp"
+#include "docksight/ui/shell/console_options.hpp"
+#include "docksight/ui/shell/main_window.hpp"
+#include "docksight/ui/shell/window_capture.hpp"
 #include "docksight/ui/video/video_panel.hpp"
 #include "docksight/ui/video/video_view.hpp"
-#include "docksight/ui/shell/window_capture.hpp"
 #include "gl_test_main.hpp"
 #include "scene_pixels.hpp"
 

@@ -3,13 +3,15 @@
 // detectors ignore that region, and closing the window during acquisition stops cleanly.
 #include <QtTest>
 
+#include <QMenu>
+#include <QMenuBar>
 #include <QPointer>
 #include <QRadioButton>
 
 #include "docksight/ui/panels/exposure_panel.hpp"
-#include "docksight/ui/shell/main_window.hpp"
-#include "docksight/ui/session/result_dispatcher.hpp"
 #include "docksight/ui/panels/tracker_panel.hpp"
+#include "docksight/ui/session/result_dispatcher.hpp"
+#include "docksight/ui/shell/main_window.hpp"
 #include "docksight/ui/video/video_panel.hpp"
 #include "docksight/ui/video/video_view.hpp"
 #include "fake_camera.hpp"
@@ -53,6 +55,40 @@ class TestMainWindow : public QObject {
     registry_ = ui::makeDefaultRegistry();
     QVERIFY2(registry_->find(core::PluginKind::Detector, "threshold") != nullptr,
              "the threshold detector plugin must be built");
+  }
+
+  // The menus come from the plugins' metadata: a submenu of the simulator's scenarios, an
+  // Open... for the source opened from a directory, the live sources before the file ones.
+  void menusFollowThePluginHints() {
+    ui::MainWindow window(registry_);
+    QMenu* source = nullptr;
+    QMenu* file = nullptr;
+    for (QAction* action : window.menuBar()->actions()) {
+      if (action->text() == QStringLiteral("&Source")) source = action->menu();
+      if (action->text() == QStringLiteral("&File")) file = action->menu();
+    }
+    QVERIFY(source && file);
+    QStringList entries;
+    QMenu* scenarios = nullptr;
+    for (QAction* action : source->actions()) {
+      entries << (action->isSeparator() ? QStringLiteral("--") : action->text());
+      if (action->menu() && action->text() == QStringLiteral("Simulator")) scenarios = action->menu();
+    }
+    QVERIFY2(scenarios, qPrintable(entries.join(" | ")));
+    const core::PluginInfo* simulator = registry_->find(core::PluginKind::Source, "simulator");
+    const core::ParameterSpec* scenario = core::findSpec(simulator->schema, simulator->hints.menu_choices);
+    QVERIFY(scenario);
+    QCOMPARE(scenarios->actions().size(), static_cast<qsizetype>(scenario->choices.size()));
+    QCOMPARE(scenarios->actions().front()->text(), QString::fromStdString(scenario->choices.front()));
+    const qsizetype sequence = entries.indexOf(QStringLiteral("Sequence directory..."));
+    const qsizetype separator = entries.indexOf(QStringLiteral("--"));
+    QVERIFY2(sequence > separator && separator > entries.indexOf(QStringLiteral("Simulator")),
+             qPrintable(entries.join(" | ")));
+    bool open_sequence = false;
+    for (QAction* action : file->actions())
+      open_sequence = open_sequence || (action->text() == QStringLiteral("Open Sequence directory...") &&
+                                        action->shortcut() == QKeySequence(QKeySequence::Open));
+    QVERIFY(open_sequence);
   }
 
   void manualExposureReachesTheCamera() {

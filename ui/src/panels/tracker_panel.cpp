@@ -5,8 +5,8 @@
 #include <QListWidget>
 #include <QVBoxLayout>
 
-#include "state_timeline.hpp"
 #include "docksight/units.hpp"
+#include "state_timeline.hpp"
 
 namespace docksight::ui {
 

@@ -14,18 +14,18 @@
 #include <QMessageBox>
 #include <QStatusBar>
 
-#include "docksight/ui/shell/console_options.hpp"
 #include "docksight/ui/panels/exposure_panel.hpp"
-#include "docksight/ui/shell/health_bar.hpp"
 #include "docksight/ui/panels/parameter_panel.hpp"
 #include "docksight/ui/panels/parameter_variant.hpp"
 #include "docksight/ui/panels/pose_plot_panel.hpp"
-#include "docksight/ui/session/result_dispatcher.hpp"
-#include "docksight/ui/scene/scene_panel.hpp"
 #include "docksight/ui/panels/tracker_panel.hpp"
+#include "docksight/ui/scene/scene_panel.hpp"
+#include "docksight/ui/session/result_dispatcher.hpp"
+#include "docksight/ui/shell/console_options.hpp"
+#include "docksight/ui/shell/health_bar.hpp"
+#include "docksight/ui/shell/window_capture.hpp"
 #include "docksight/ui/video/video_panel.hpp"
 #include "docksight/ui/video/video_view.hpp"
-#include "docksight/ui/shell/window_capture.hpp"
 
 namespace docksight::ui {
 
