@@ -1,7 +1,9 @@
 #include "docksight/io/csv.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 
 namespace docksight::core {
@@ -56,13 +58,14 @@ std::vector<std::string> splitLine(const std::string& line) {
 
 }  // namespace
 
-Result<CsvTable> readCsv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return Status::error(path + ": cannot open");
+Result<CsvTable> parseCsv(std::string_view text, const std::string& context) {
   CsvTable table;
-  std::string line;
   std::size_t line_number = 0;
-  while (std::getline(in, line)) {
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    std::string line(text.substr(start, end - start));
+    start = end + 1;
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
@@ -72,12 +75,21 @@ Result<CsvTable> readCsv(const std::string& path) {
       continue;
     }
     if (fields.size() != table.columns.size())
-      return Status::error(path + ": line " + std::to_string(line_number) + " has " + std::to_string(fields.size()) +
+      return Status::error(context + ": line " + std::to_string(line_number) + " has " + std::to_string(fields.size()) +
                            " fields, the header has " + std::to_string(table.columns.size()));
     table.rows.push_back(std::move(fields));
   }
-  if (table.columns.empty()) return Status::error(path + ": empty file (no header)");
+  if (table.columns.empty()) return Status::error(context + ": empty file (no header)");
   return table;
+}
+
+Result<CsvTable> readCsv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status::error(path + ": cannot open");
+  std::ostringstream contents;
+  contents << in.rdbuf();
+  if (in.bad()) return Status::error(path + ": cannot read");
+  return parseCsv(contents.str(), path);
 }
 
 std::string formatNumber(double value, int decimals) {

@@ -11,17 +11,21 @@
 
 namespace docksight::core {
 
+Result<QJsonObject> parseJsonObject(const QByteArray& text, const std::string& context) {
+  QJsonParseError error;
+  const QJsonDocument document = QJsonDocument::fromJson(text, &error);
+  if (error.error != QJsonParseError::NoError)
+    return Status::error(context + ": not valid JSON at offset " + std::to_string(error.offset) + ": " +
+                         error.errorString().toStdString());
+  if (!document.isObject()) return Status::error(context + ": the top level must be a JSON object");
+  return document.object();
+}
+
 Result<QJsonObject> readJsonObject(const std::string& path) {
   QFile file(QString::fromStdString(path));
   if (!file.exists()) return Status::error(path + ": no such file");
   if (!file.open(QIODevice::ReadOnly)) return Status::error(path + ": cannot read: " + file.errorString().toStdString());
-  QJsonParseError error;
-  const QJsonDocument document = QJsonDocument::fromJson(file.readAll(), &error);
-  if (error.error != QJsonParseError::NoError)
-    return Status::error(path + ": not valid JSON at offset " + std::to_string(error.offset) + ": " +
-                         error.errorString().toStdString());
-  if (!document.isObject()) return Status::error(path + ": the top level must be a JSON object");
-  return document.object();
+  return parseJsonObject(file.readAll(), path);
 }
 
 Status writeFileAtomically(const std::string& path, const std::string& contents) {

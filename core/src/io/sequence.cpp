@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 
 #include <opencv2/imgcodecs.hpp>
@@ -81,6 +83,53 @@ Status SequenceWriter::finish() {
   return Status::ok();
 }
 
+Result<std::vector<SequenceFrameInfo>> framesFromCsv(const CsvTable& table, const std::string& context) {
+  const int frame_col = table.columnIndex("frame"), time_col = table.columnIndex("timestamp_s"),
+            exposure_col = table.columnIndex("exposure_us"), gain_col = table.columnIndex("gain_db"),
+            bits_col = table.columnIndex("significant_bits");
+  for (auto [name, col] : {std::pair{"frame", frame_col}, {"timestamp_s", time_col}, {"exposure_us", exposure_col},
+                           {"gain_db", gain_col}})
+    if (col < 0) return Status::error(context + ": missing column '" + std::string(name) + "'");
+  std::vector<SequenceFrameInfo> frames;
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const auto& row = table.rows[r];
+    SequenceFrameInfo info;
+    const auto frame = parseCsvNumber(row[static_cast<std::size_t>(frame_col)]);
+    const auto time = parseCsvNumber(row[static_cast<std::size_t>(time_col)]);
+    const auto exposure = parseCsvNumber(row[static_cast<std::size_t>(exposure_col)]);
+    const auto gain = parseCsvNumber(row[static_cast<std::size_t>(gain_col)]);
+    if (!frame || !time || !exposure || !gain || *frame < 0 || std::floor(*frame) != *frame || *exposure < 0)
+      return Status::error(context + ": row " + std::to_string(r + 1) + " has an invalid number");
+    info.frame = static_cast<std::uint64_t>(*frame);
+    info.timestamp_s = *time;
+    info.exposure_us = *exposure;
+    info.gain_db = *gain;
+    if (bits_col >= 0) {
+      const auto bits = parseCsvNumber(row[static_cast<std::size_t>(bits_col)]);
+      if (!bits || *bits < 1 || *bits > 16 || std::floor(*bits) != *bits)
+        return Status::error(context + ": row " + std::to_string(r + 1) + ": 'significant_bits' must be 1..16");
+      info.significant_bits = static_cast<int>(*bits);
+    }
+    if (!frames.empty() && info.frame <= frames.back().frame)
+      return Status::error(context + ": row " + std::to_string(r + 1) + ": frame numbers must increase");
+    frames.push_back(info);
+  }
+  return frames;
+}
+
+Result<cv::Mat> decodeFrameImage(std::span<const std::uint8_t> encoded, const std::string& context) {
+  cv::Mat image;
+  try {
+    const cv::Mat bytes(1, static_cast<int>(encoded.size()), CV_8UC1, const_cast<std::uint8_t*>(encoded.data()));
+    if (!encoded.empty()) image = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    return Status::error(context + ": cannot decode: " + e.what());
+  }
+  if (image.empty()) return Status::error(context + ": missing or not a readable image");
+  if (image.type() == CV_8UC4 || image.type() == CV_16UC4) return Status::error(context + ": images with alpha are not supported");
+  return image;
+}
+
 Result<std::unique_ptr<SequenceReader>> SequenceReader::open(const std::string& directory) {
   if (!fs::is_directory(directory)) return Status::error(directory + ": not a directory");
   std::unique_ptr<SequenceReader> reader(new SequenceReader());
@@ -95,35 +144,9 @@ Result<std::unique_ptr<SequenceReader>> SequenceReader::open(const std::string& 
   const std::string frames_path = (fs::path(directory) / "frames.csv").string();
   auto table = readCsv(frames_path);
   if (!table) return table.status();
-  const int frame_col = table->columnIndex("frame"), time_col = table->columnIndex("timestamp_s"),
-            exposure_col = table->columnIndex("exposure_us"), gain_col = table->columnIndex("gain_db"),
-            bits_col = table->columnIndex("significant_bits");
-  for (auto [name, col] : {std::pair{"frame", frame_col}, {"timestamp_s", time_col}, {"exposure_us", exposure_col},
-                           {"gain_db", gain_col}})
-    if (col < 0) return Status::error(frames_path + ": missing column '" + std::string(name) + "'");
-  for (std::size_t r = 0; r < table->rows.size(); ++r) {
-    const auto& row = table->rows[r];
-    SequenceFrameInfo info;
-    const auto frame = parseCsvNumber(row[static_cast<std::size_t>(frame_col)]);
-    const auto time = parseCsvNumber(row[static_cast<std::size_t>(time_col)]);
-    const auto exposure = parseCsvNumber(row[static_cast<std::size_t>(exposure_col)]);
-    const auto gain = parseCsvNumber(row[static_cast<std::size_t>(gain_col)]);
-    if (!frame || !time || !exposure || !gain || *frame < 0 || std::floor(*frame) != *frame || *exposure < 0)
-      return Status::error(frames_path + ": row " + std::to_string(r + 1) + " has an invalid number");
-    info.frame = static_cast<std::uint64_t>(*frame);
-    info.timestamp_s = *time;
-    info.exposure_us = *exposure;
-    info.gain_db = *gain;
-    if (bits_col >= 0) {
-      const auto bits = parseCsvNumber(row[static_cast<std::size_t>(bits_col)]);
-      if (!bits || *bits < 1 || *bits > 16 || std::floor(*bits) != *bits)
-        return Status::error(frames_path + ": row " + std::to_string(r + 1) + ": 'significant_bits' must be 1..16");
-      info.significant_bits = static_cast<int>(*bits);
-    }
-    if (!reader->frames_.empty() && info.frame <= reader->frames_.back().frame)
-      return Status::error(frames_path + ": row " + std::to_string(r + 1) + ": frame numbers must increase");
-    reader->frames_.push_back(info);
-  }
+  auto frames = framesFromCsv(table.value(), frames_path);
+  if (!frames) return frames.status();
+  reader->frames_ = std::move(frames).value();
   const std::string truth_path = (fs::path(directory) / "truth.csv").string();
   if (fs::exists(truth_path)) {
     auto truth = readTruthCsv(truth_path, reader->uuv_);
@@ -144,14 +167,13 @@ Result<FramePtr> SequenceReader::read(std::size_t index) const {
   if (index >= frames_.size()) return Status::endOfStream();
   const SequenceFrameInfo& info = frames_[index];
   const std::string path = framePath(directory_, info.frame);
-  cv::Mat image;
-  try {
-    image = cv::imread(path, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    return Status::error(path + ": cannot read: " + e.what());
-  }
-  if (image.empty()) return Status::error(path + ": missing or not a readable image");
-  if (image.type() == CV_8UC4) return Status::error(path + ": images with alpha are not supported");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return Status::error(path + ": missing or not readable");
+  const std::vector<std::uint8_t> encoded((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  if (file.bad()) return Status::error(path + ": cannot read");
+  auto decoded = decodeFrameImage(encoded, path);
+  if (!decoded) return decoded.status();
+  const cv::Mat image = std::move(decoded).value();
   if (image.cols != camera_.width_px || image.rows != camera_.height_px)
     return Status::error(path + ": image is " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
                          ", camera.json says " + std::to_string(camera_.width_px) + "x" +

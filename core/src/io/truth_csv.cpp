@@ -63,15 +63,20 @@ Status TruthCsvWriter::flush() { return csv_->flush(); }
 Result<std::vector<std::pair<std::uint64_t, GroundTruth>>> readTruthCsv(const std::string& path, const UuvModel& uuv) {
   auto table = readCsv(path);
   if (!table) return table.status();
+  return truthFromCsv(table.value(), uuv, path);
+}
+
+Result<std::vector<std::pair<std::uint64_t, GroundTruth>>> truthFromCsv(const CsvTable& table, const UuvModel& uuv,
+                                                                         const std::string& path) {
   const auto expected = truthColumns(uuv);
-  if (table->columns != expected) {
+  if (table.columns != expected) {
     std::string header;
     for (const auto& c : expected) header += (header.empty() ? "" : ",") + c;
     return Status::error(path + ": header does not match the UUV model; expected " + header);
   }
   std::vector<std::pair<std::uint64_t, GroundTruth>> rows;
-  for (std::size_t r = 0; r < table->rows.size(); ++r) {
-    const auto& fields = table->rows[r];
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const auto& fields = table.rows[r];
     std::vector<double> numbers;
     for (std::size_t c = 0; c < fields.size(); ++c) {
       auto number = parseCsvNumber(fields[c]);

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "docksight/status.hpp"
@@ -33,7 +34,10 @@ struct CsvTable final {
   int columnIndex(const std::string& name) const;
 };
 
-// Reads a whole CSV file; every row must have the header's field count.
+// A whole CSV text; every row must have the header's field count. `context` (a file name)
+// begins every message.
+Result<CsvTable> parseCsv(std::string_view text, const std::string& context);
+// Reads a whole CSV file with parseCsv().
 Result<CsvTable> readCsv(const std::string& path);
 // Formats a double with enough digits to round-trip the precision a format needs.
 std::string formatNumber(double value, int decimals = 6);

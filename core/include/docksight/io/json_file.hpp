@@ -3,6 +3,7 @@
 // file, and field checks name the field and the reason.
 #include <string>
 
+#include <QByteArray>
 #include <QJsonObject>
 #include <QJsonValue>
 
@@ -10,6 +11,8 @@
 
 namespace docksight::core {
 
+// A JSON document whose top level is an object; `context` (a file name) begins every message.
+Result<QJsonObject> parseJsonObject(const QByteArray& text, const std::string& context);
 Result<QJsonObject> readJsonObject(const std::string& path);
 // Writes to a temporary file beside `path` and renames it over `path`: readers never see a
 // half-written file, and a failure leaves the old file untouched.

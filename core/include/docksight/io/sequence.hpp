@@ -4,6 +4,7 @@
 // truth.csv. Written by the simulator
 // and the CLI, read by the sequence source and `docksight-cli process/eval`.
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,12 @@ struct SequenceFrameInfo final {
   int significant_bits = 0;  // 0: the PNG's own depth (8 or 16)
 };
 
+// frames.csv's rows (a parsed table); `context` (the file name) begins every message.
+Result<std::vector<SequenceFrameInfo>> framesFromCsv(const CsvTable& table, const std::string& context);
+
+// A frame's image from its encoded file contents (PNG, 8- or 16-bit, mono or BGR).
+Result<cv::Mat> decodeFrameImage(std::span<const std::uint8_t> encoded, const std::string& context);
+
 class SequenceReader final {
  public:
   static Result<std::unique_ptr<SequenceReader>> open(const std::string& directory);
@@ -83,6 +90,8 @@ class TruthCsvWriter final {
 };
 
 // Truth rows by frame number; the LED columns must match `uuv`.
+Result<std::vector<std::pair<std::uint64_t, GroundTruth>>> truthFromCsv(const CsvTable& table, const UuvModel& uuv,
+                                                                         const std::string& context);
 Result<std::vector<std::pair<std::uint64_t, GroundTruth>>> readTruthCsv(const std::string& path,
                                                                          const UuvModel& uuv);
 
