@@ -7,7 +7,9 @@ add_executable(docksight-cli
   cli/command_plugins.cpp
   cli/command_simulate.cpp
   cli/command_process.cpp
-  cli/command_eval.cpp)
+  cli/command_eval.cpp
+  cli/output_paths.cpp
+  cli/output_paths.hpp)
 target_link_libraries(docksight-cli PRIVATE docksight::core)
 target_compile_definitions(docksight-cli PRIVATE DOCKSIGHT_VERSION="${PROJECT_VERSION}")
 docksight_set_warnings(docksight-cli)

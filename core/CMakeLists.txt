@@ -10,11 +10,13 @@ add_library(docksight_core SHARED
   src/parameters.cpp
   src/plugin_registry.cpp
   src/pose.cpp
+  src/stop_signals.cpp
   src/tracker_state.cpp
   src/uuv_model.cpp
   src/io/csv.cpp
   src/io/json_file.cpp
   src/io/model_files.cpp
+  src/io/output_file.cpp
   src/io/sequence.cpp
   src/io/truth_csv.cpp
   src/io/results_csv.cpp

@@ -13,6 +13,7 @@
 #include "docksight/io/json_file.hpp"
 #include "docksight/parameter_owners.hpp"
 #include "docksight/pose/pose_error_statistics.hpp"
+#include "docksight/stop_signals.hpp"
 #include "pipeline_setup.hpp"
 
 namespace docksight::cli {
@@ -148,8 +149,13 @@ int runEvalCommand(const QStringList& arguments) {
   }
   bool radius_ok = false;
   const double radius_px = parser.value("match-radius-px").toDouble(&radius_ok);
-  if (!radius_ok || !(radius_px > 0.0)) {
+  if (!radius_ok || !(radius_px > 0.0) || !std::isfinite(radius_px)) {
     std::fprintf(stderr, "eval: --match-radius-px must be a positive number\n");
+    return 2;
+  }
+  const auto limit = frameLimit(parser);
+  if (!limit) {
+    std::fprintf(stderr, "eval: %s\n", limit.error().c_str());
     return 2;
   }
   // Single frame unless asked to track, or unless the configuration chose the mode itself.
@@ -172,14 +178,19 @@ int runEvalCommand(const QStringList& arguments) {
   }
   core::PoseErrorStatistics statistics;
   DetectionScore detection;
-  const long long limit = frameLimit(parser);
   long long processed = 0;
   const auto started = std::chrono::steady_clock::now();
-  while (limit == 0 || processed < limit) {
+  core::installStopSignals();  // a stop scores the frames processed so far
+  while ((limit.value() == 0 || processed < limit.value()) && !core::stopRequested()) {
     auto result = pipeline.step();
     if (!result) {
       if (result.status().code() == core::StatusCode::EndOfStream) break;
       std::fprintf(stderr, "eval: %s\n", result.error().c_str());
+      return 1;
+    }
+    if (!result->frame_problem.empty()) {
+      std::fprintf(stderr, "eval: frame %llu: %s\n", static_cast<unsigned long long>(result->sequence),
+                   result->frame_problem.c_str());
       return 1;
     }
     ++processed;
@@ -213,6 +224,10 @@ int runEvalCommand(const QStringList& arguments) {
       std::fprintf(stderr, "eval: %s\n", s.message().c_str());
       return 1;
     }
+  }
+  if (core::stopRequested()) {
+    std::fprintf(stderr, "eval: stopped by a signal after %lld frames; the figures are theirs\n", processed);
+    return core::stopExitCode();
   }
   return 0;
 }

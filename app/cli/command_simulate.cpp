@@ -1,6 +1,7 @@
 // docksight-cli simulate --scenario docking|docking-5ma|barge|static --out DIR [--seed N]
 //                        [--frames N] [--exposure-us E] [--gain-db G] [--depth-m D]
-//                        [--camera FILE] [--uuv FILE]
+//                        [--camera FILE] [--uuv FILE] [--force]
+#include <cmath>
 #include <cstdio>
 
 #include <QCommandLineParser>
@@ -9,6 +10,7 @@
 #include "docksight/config.hpp"
 #include "docksight/io/model_files.hpp"
 #include "docksight/simulator/simulation_run.hpp"
+#include "docksight/stop_signals.hpp"
 
 namespace docksight::cli {
 
@@ -18,6 +20,7 @@ bool parseNumber(const QCommandLineParser& parser, const QString& name, double& 
   if (!parser.isSet(name)) return true;
   bool ok = false;
   value = parser.value(name).toDouble(&ok);
+  ok = ok && std::isfinite(value);
   if (!ok) std::fprintf(stderr, "simulate: --%s needs a number, got '%s'\n", qPrintable(name), qPrintable(parser.value(name)));
   return ok;
 }
@@ -29,7 +32,9 @@ int runSimulateCommand(const QStringList& arguments) {
   parser.setApplicationDescription("Render a simulator scenario into a sequence directory with truth.csv.");
   parser.addHelpOption();
   parser.addOption({"scenario", "docking, docking-5ma, barge or static.", "name", "docking"});
-  parser.addOption({"out", "Output sequence directory (must not hold a sequence already).", "dir"});
+  parser.addOption({"out", "Output sequence directory: new, or empty (a directory holding a sequence is never written).",
+                    "dir"});
+  parser.addOption({"force", "Write into --out even if it holds other files (never over a sequence)."});
   parser.addOption({"seed", "Seed of noise and motion (default 1).", "n", "1"});
   parser.addOption({"frames", "Number of frames (default: the scenario's own length).", "n", "0"});
   parser.addOption({"exposure-us", "Fixed exposure in microseconds (default: per-frame automatic).", "us"});
@@ -46,6 +51,7 @@ int runSimulateCommand(const QStringList& arguments) {
   core::SimulationRunOptions options;
   options.scenario = parser.value("scenario").toStdString();
   options.out_directory = parser.value("out").toStdString();
+  options.into_non_empty_directory = parser.isSet("force");
   bool ok = false;
   options.scenario_options.seed = parser.value("seed").toULongLong(&ok);
   if (!ok) {
@@ -88,15 +94,21 @@ int runSimulateCommand(const QStringList& arguments) {
     std::fprintf(stderr, "simulate: %s\n", uuv.error().c_str());
     return 1;
   }
+  core::installStopSignals();  // a stop keeps the frames written so far as a whole sequence
   auto summary = core::runSimulation(options, camera.value(), uuv.value(), [](std::size_t done, std::size_t total) {
     if (done % 100 == 0 || done == total) std::fprintf(stderr, "\rsimulate: %zu / %zu frames", done, total);
     if (done == total) std::fputc('\n', stderr);
+    return !core::stopRequested();
   });
   if (!summary) {
     std::fprintf(stderr, "simulate: %s\n", summary.error().c_str());
     return 1;
   }
   std::printf("%zu frames written to %s\n", summary->frames_written, summary->directory.c_str());
+  if (core::stopRequested()) {
+    std::fprintf(stderr, "\nsimulate: stopped by a signal; the sequence holds the frames written\n");
+    return core::stopExitCode();
+  }
   return 0;
 }
 

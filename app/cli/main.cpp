@@ -1,5 +1,6 @@
 // docksight-cli: DockSight's command-line front end. `docksight-cli <command> [options]`.
 #include <cstdio>
+#include <exception>
 #include <map>
 
 #include <QCoreApplication>
@@ -62,5 +63,11 @@ int main(int argc, char* argv[]) {
   }
   QStringList command_arguments = arguments.mid(1);
   command_arguments[0] = "docksight-cli " + name;
-  return it->second.run(command_arguments);
+  // The commands report every error they expect; this is the last line for what they do not.
+  try {
+    return it->second.run(command_arguments);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "docksight-cli %s: internal error: %s\n", qPrintable(name), e.what());
+    return 1;
+  }
 }

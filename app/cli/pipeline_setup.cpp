@@ -1,5 +1,6 @@
 #include "pipeline_setup.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "docksight/cli_options.hpp"
@@ -82,10 +83,25 @@ std::string summaryLine(const core::FrameResult& result) {
   return line;
 }
 
-long long frameLimit(const QCommandLineParser& parser) {
+core::Result<long long> frameLimit(const QCommandLineParser& parser) {
+  constexpr long long kMaxFrames = 1'000'000'000'000LL;
   bool ok = false;
-  const long long frames = parser.value("frames").toLongLong(&ok);
-  return ok && frames > 0 ? frames : 0;
+  const QString text = parser.value("frames").trimmed();
+  const long long frames = text.toLongLong(&ok);
+  if (!ok || frames < 0 || frames > kMaxFrames)
+    return core::Status::error("--frames must be a whole number from 0 (all) to 10^12, not '" +
+                               parser.value("frames").toStdString() + "'");
+  return frames;
+}
+
+std::string inputPathOf(const PipelineSession& session) {
+  const std::vector<std::string> owners = session.pipeline->parameterOwners();
+  for (const core::PluginInfo* info : session.registry->ofKind(core::PluginKind::Source)) {
+    if (info->hints.input_parameter.empty()) continue;
+    if (std::find(owners.begin(), owners.end(), info->id) == owners.end()) continue;
+    return session.pipeline->valuesOf(info->id).getString(info->hints.input_parameter, "");
+  }
+  return {};
 }
 
 }  // namespace docksight::cli

@@ -45,7 +45,11 @@ PipelineSetup setUpPipeline(const QCommandLineParser& parser,
 // "t=12.0 s  Tracking  5 LEDs  range 7.41 m  bearing -1.2  elevation 0.4  roll .. exposure .."
 std::string summaryLine(const core::FrameResult& result);
 
-// Frame limit from --frames (0 = all).
-long long frameLimit(const QCommandLineParser& parser);
+// Frame limit from --frames (0 = all): a whole number from 0 to 10^12, or why not.
+core::Result<long long> frameLimit(const QCommandLineParser& parser);
+
+// What the session's source reads from: the path its metadata's input hint names (a sequence
+// directory, a video file), empty when it reads no path.
+std::string inputPathOf(const PipelineSession& session);
 
 }  // namespace docksight::cli

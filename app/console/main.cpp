@@ -10,6 +10,7 @@
 #include <QCommandLineParser>
 #include <QTimer>
 
+#include "docksight/stop_signals.hpp"
 #include "docksight/ui/session/pipeline_session.hpp"
 #include "docksight/ui/session/result_dispatcher.hpp"
 #include "docksight/ui/session/result_summary.hpp"
@@ -63,6 +64,18 @@ int main(int argc, char** argv) {
   }
 
   int exit_code = 0;
+  // SIGINT/SIGTERM close the window as Quit does: the pipeline stops cleanly, the screenshot
+  // (if asked for) is taken.
+  docksight::core::installStopSignals();
+  QTimer signal_timer;
+  QObject::connect(&signal_timer, &QTimer::timeout, &window, [&] {
+    if (!docksight::core::stopRequested()) return;
+    signal_timer.stop();
+    if (options->screenshot_path && !saveScreenshot(&window, *options->screenshot_path)) exit_code = 1;
+    options->screenshot_path.reset();
+    window.close();
+  });
+  signal_timer.start(100);
   QTimer summary_timer;
   if (options->summary) {
     QObject::connect(&summary_timer, &QTimer::timeout, &window, [&window, painted = std::uint64_t{0}]() mutable {
@@ -96,5 +109,6 @@ int main(int argc, char** argv) {
   const int app_code = app.exec();
   if (options->screenshot_path) saveScreenshot(&window, *options->screenshot_path);
   window.stopSession();
-  return exit_code != 0 ? exit_code : app_code;
+  if (exit_code != 0) return exit_code;
+  return docksight::core::stopRequested() ? docksight::core::stopExitCode() : app_code;
 }

@@ -155,13 +155,19 @@ double CameraModel::horizontalFov_rad() const {
 std::optional<std::string> CameraModel::validate() const {
   std::ostringstream why;
   if (width_px < 2 || height_px < 2) why << "image size " << width_px << "x" << height_px << " is too small";
+  else if (static_cast<double>(width_px) * static_cast<double>(height_px) > kMaxImagePixels)
+    why << "image size " << width_px << "x" << height_px << " is larger than DockSight handles ("
+        << kMaxImagePixels / 1.0e6 << " Mpx)";
   else if (!(std::isfinite(fx_px) && fx_px > 0.0 && std::isfinite(fy_px) && fy_px > 0.0))
     why << "focal length must be positive";
   else if (!(std::isfinite(p0_px) && std::isfinite(q0_px)))
     why << "principal point must be finite";
   else if (distortion) {
     for (double k : distortion->k)
-      if (!std::isfinite(k)) { why << "distortion coefficients must be finite"; break; }
+      if (!(std::abs(k) <= kMaxDistortionCoefficient)) {
+        why << "distortion coefficients must be finite and within +-" << kMaxDistortionCoefficient;
+        break;
+      }
   }
   if (why.tellp() == 0 && refraction) {
     if (!(refraction->water_index >= 1.0 && refraction->water_index <= 2.0))

@@ -98,8 +98,11 @@ Result<PipelineOverrides> pipelineOverridesFrom(const QCommandLineParser& parser
 Result<std::string> sourceForInput(const PluginRegistry& registry, const std::string& path,
                                    const std::optional<std::string>& requested) {
   std::error_code error;
-  if (!std::filesystem::exists(path, error)) return Status::error("--input " + path + ": no such file or directory");
-  const bool is_directory = std::filesystem::is_directory(path, error);
+  const auto status = std::filesystem::status(path, error);
+  if (error && error != std::errc::no_such_file_or_directory)
+    return Status::error("--input " + path + ": cannot be read: " + error.message());
+  if (!std::filesystem::exists(status)) return Status::error("--input " + path + ": no such file or directory");
+  const bool is_directory = std::filesystem::is_directory(status);
   std::vector<std::string> takers;   // every source opened from a path
   std::vector<std::string> fitting;  // those that open this kind of path
   for (const PluginInfo* info : registry.ofKind(PluginKind::Source)) {

@@ -150,7 +150,10 @@ QJsonObject configurationToJson(const Configuration& configuration) {
 Result<Configuration> loadConfiguration(const std::string& path, Configuration base, ConfigurationLayer layer) {
   auto json = readJsonObject(path);
   if (!json) return json.status();
-  return configurationFromJson(json.value(), path, fs::absolute(path).parent_path().string(), std::move(base), layer);
+  std::error_code error;
+  const fs::path absolute = fs::absolute(path, error);
+  if (error) return Status::error(path + ": cannot be located: " + error.message());
+  return configurationFromJson(json.value(), path, absolute.parent_path().string(), std::move(base), layer);
 }
 
 Status saveConfiguration(const std::string& path, const Configuration& configuration) {

@@ -211,7 +211,9 @@ namespace {
 fs::path executableDirectory() {
   std::error_code error;
   const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  return error ? fs::current_path() : exe.parent_path();
+  if (!error) return exe.parent_path();
+  const fs::path working = fs::current_path(error);
+  return error ? fs::path(".") : working;
 }
 
 }  // namespace
@@ -228,14 +230,32 @@ std::string defaultResourceDirectory() {
 }
 
 void PluginRegistry::loadDirectory(const std::string& directory) {
+  // Absolute, so that Qt's loader does not search its library paths for a relative name.
   std::error_code error;
-  if (!fs::is_directory(directory, error)) {
-    rejected_.push_back({directory, "plugin directory does not exist"});
+  const fs::path absolute = fs::absolute(directory, error);
+  if (error) {
+    rejected_.push_back({directory, "plugin directory cannot be used: " + error.message()});
+    return;
+  }
+  const bool is_directory = fs::is_directory(absolute, error);
+  if (error || !is_directory) {
+    rejected_.push_back({directory, error ? "plugin directory cannot be read: " + error.message()
+                                          : std::string("plugin directory does not exist")});
     return;
   }
   std::vector<fs::path> candidates;
-  for (const auto& entry : fs::directory_iterator(directory, error))
-    if (entry.is_regular_file() && entry.path().extension() == ".so") candidates.push_back(entry.path());
+  fs::directory_iterator entry(absolute, error);
+  for (; !error && entry != fs::directory_iterator(); entry.increment(error)) {
+    if (entry->path().extension() != ".so") continue;
+    std::error_code entry_error;
+    const bool regular = entry->is_regular_file(entry_error);
+    if (entry_error) {
+      rejected_.push_back({entry->path().string(), "cannot be read: " + entry_error.message()});
+      continue;
+    }
+    if (regular) candidates.push_back(entry->path());
+  }
+  if (error) rejected_.push_back({directory, "plugin directory cannot be listed: " + error.message()});
   std::sort(candidates.begin(), candidates.end());
   for (const auto& path : candidates) {
     auto loader = std::make_unique<QPluginLoader>(QString::fromStdString(path.string()));

@@ -29,6 +29,9 @@ class FakeCamera final : public core::FrameSource {
     std::vector<double> exposures_us;
     std::vector<double> gains_db;
     int grabs = 0;
+    // The grab with this number (0: the first) times out, or fails for good; -1: none does.
+    int time_out_at = -1;
+    int fail_at = -1;
   };
 
   FakeCamera(std::shared_ptr<Log> log, std::vector<cv::Point> spots, double frame_rate_hz)
@@ -46,6 +49,12 @@ class FakeCamera final : public core::FrameSource {
   core::Result<core::FramePtr> grab() override {
     next_ += std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(period_));
     std::this_thread::sleep_until(next_);
+    {
+      std::lock_guard lock(log_->mutex);
+      const int attempt = attempts_++;
+      if (attempt == log_->time_out_at) return core::Status::timeout("fake camera: no frame in time");
+      if (attempt == log_->fail_at) return core::Status::error("fake camera: the cable was pulled");
+    }
     auto frame = std::make_shared<core::Frame>();
     frame->image = cv::Mat(kHeight, kWidth, CV_8UC1);
     cv::randu(frame->image, cv::Scalar(5), cv::Scalar(25));
@@ -98,6 +107,7 @@ class FakeCamera final : public core::FrameSource {
 
  private:
   std::shared_ptr<Log> log_;
+  int attempts_ = 0;
   std::vector<cv::Point> spots_;
   double period_ = 0.04;
   std::chrono::steady_clock::time_point next_;

@@ -11,6 +11,7 @@
 #include "docksight/ui/panels/exposure_panel.hpp"
 #include "docksight/ui/panels/tracker_panel.hpp"
 #include "docksight/ui/session/result_dispatcher.hpp"
+#include "docksight/ui/shell/health_bar.hpp"
 #include "docksight/ui/shell/main_window.hpp"
 #include "docksight/ui/video/video_panel.hpp"
 #include "docksight/ui/video/video_view.hpp"
@@ -89,6 +90,28 @@ class TestMainWindow : public QObject {
       open_sequence = open_sequence || (action->text() == QStringLiteral("Open Sequence directory...") &&
                                         action->shortcut() == QKeySequence(QKeySequence::Open));
     QVERIFY(open_sequence);
+  }
+
+  // A source's timeout and failure show in the warnings list and count in the health line.
+  void sourceErrorsAreShownAndCounted() {
+    auto log = std::make_shared<tests::FakeCamera::Log>();
+    log->time_out_at = 3;
+    log->fail_at = 12;
+    auto window = windowOnFakeCamera(log);
+    QSignalSpy failed(&window->session()->runner(), &core::PipelineRunner::sourceFailed);
+    QSignalSpy finished(&window->session()->runner(), &core::PipelineRunner::sourceFinished);
+    QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 10000);
+    QCOMPARE(failed.count(), 2);
+    QVERIFY(failed.at(0).at(0).toString().contains(QStringLiteral("no frame in time")));
+    QVERIFY(finished.at(0).at(0).toString().contains(QStringLiteral("cable was pulled")));
+    const auto contains = [&](const QString& text) {
+      return window->trackerPanel()->events().filter(text).size() == 1;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(contains(QStringLiteral("source: fake camera: no frame in time")) &&
+                                 contains(QStringLiteral("source: fake camera: the cable was pulled")),
+                             5000);
+    QTRY_VERIFY_WITH_TIMEOUT(window->healthBar()->text().contains(QStringLiteral("errors 2")), 5000);
+    window->close();
   }
 
   void manualExposureReachesTheCamera() {

@@ -3,6 +3,15 @@ docksight_add_qtest(tst_cli SOURCES tst_cli.cpp)
 add_dependencies(tst_cli docksight-cli docksight_fixture_plugins docksight_detector_threshold
   docksight_detector_gradient docksight_solver_watt_lsq docksight_source_simulator docksight_source_sequence)
 
+# Damaged inputs, outputs that are inputs, a full disk, signals: clear errors, no data lost.
+docksight_add_qtest(tst_bad_input SOURCES tst_bad_input.cpp)
+add_dependencies(tst_bad_input docksight-cli docksight_detector_threshold docksight_detector_gradient
+  docksight_solver_watt_lsq docksight_source_simulator docksight_source_sequence)
+
+# The sequence source plugin's pacing.
+docksight_add_qtest(tst_sequence_source SOURCES tst_sequence_source.cpp)
+add_dependencies(tst_sequence_source docksight_source_sequence)
+
 # No Qt 5 library and no OpenCV highgui in any binary or plugin we build.
 add_test(NAME check_no_qt5 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_no_qt5.sh ${CMAKE_BINARY_DIR})
 

@@ -12,6 +12,11 @@
 
 namespace docksight::core {
 
+// Beyond these a camera model is refused as implausible: an image larger than any docking
+// camera's (its frames could not be allocated), distortion coefficients no lens has.
+inline constexpr double kMaxImagePixels = 64.0e6;
+inline constexpr double kMaxDistortionCoefficient = 100.0;
+
 enum class PixelFormat { Mono8 = 1, Mono16, Bgr8 };
 
 std::string toString(PixelFormat format);

@@ -42,6 +42,9 @@ struct FrameResult final {
   // Solved on its own (pipeline mode single_frame): no tracker ran, `state` means nothing.
   bool single_frame = false;
   std::vector<std::string> events;     // state transitions and warnings, with reasons
+  // Why no stage could use the frame (unreadable, or not what the camera model describes);
+  // empty when the frame was processed.
+  std::string frame_problem;
 
   std::optional<PoseSolution> measurement;  // the solver's pose for this frame
   std::optional<PoseEstimate> estimate;     // the filter's pose, when a filter runs

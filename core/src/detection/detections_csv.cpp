@@ -48,4 +48,6 @@ Status DetectionsCsvWriter::write(std::uint64_t frame, const std::vector<Detecti
 
 Status DetectionsCsvWriter::flush() { return csv_->flush(); }
 
+Status DetectionsCsvWriter::finish() { return csv_->finish(); }
+
 }  // namespace docksight::core

@@ -9,35 +9,34 @@
 namespace docksight::core {
 
 Result<std::unique_ptr<CsvWriter>> CsvWriter::create(const std::string& path, std::vector<std::string> columns) {
+  auto file = OutputFile::create(path);
+  if (!file) return file.status();
   std::unique_ptr<CsvWriter> writer(new CsvWriter());
-  writer->path_ = path;
+  writer->file_ = std::move(file).value();
   writer->columns_ = std::move(columns);
-  writer->stream_.open(path, std::ios::out | std::ios::trunc);
-  if (!writer->stream_) return Status::error(path + ": cannot create the file");
   if (auto s = writer->writeRow(writer->columns_); !s) return s;
   return writer;
 }
 
 Status CsvWriter::writeRow(const std::vector<std::string>& values) {
+  const std::string& path = file_->path();
   if (values.size() != columns_.size())
-    return Status::error(path_ + ": row has " + std::to_string(values.size()) + " fields, the header " +
+    return Status::error(path + ": row has " + std::to_string(values.size()) + " fields, the header " +
                          std::to_string(columns_.size()));
+  line_.clear();
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (values[i].find_first_of(",\n\r") != std::string::npos)
-      return Status::error(path_ + ": field '" + columns_[i] + "' contains a comma or newline");
-    if (i) stream_ << ',';
-    stream_ << values[i];
+      return Status::error(path + ": field '" + columns_[i] + "' contains a comma or newline");
+    if (i) line_ += ',';
+    line_ += values[i];
   }
-  stream_ << '\n';
-  if (!stream_) return Status::error(path_ + ": write failed");
-  return Status::ok();
+  line_ += '\n';
+  return file_->write(line_);
 }
 
-Status CsvWriter::flush() {
-  stream_.flush();
-  if (!stream_) return Status::error(path_ + ": write failed");
-  return Status::ok();
-}
+Status CsvWriter::flush() { return file_->flush(); }
+
+Status CsvWriter::finish() { return file_->commit(); }
 
 int CsvTable::columnIndex(const std::string& name) const {
   for (std::size_t i = 0; i < columns.size(); ++i)

@@ -1,6 +1,7 @@
 #include "docksight/io/json_file.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include <QFile>
@@ -53,6 +54,13 @@ Status JsonFields::fieldError(const char* key, const std::string& reason) const 
 
 namespace {
 
+// A number as a message shows it: short, exponent when large or small.
+std::string numberText(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
 std::string rangeText(double min, double max) {
   const auto fmt = [](double v) {
     if (v == std::numeric_limits<double>::infinity()) return std::string("inf");
@@ -74,7 +82,7 @@ Result<double> JsonFields::requiredNumber(const char* key, double min, double ma
   const double number = v.toDouble();
   if (!std::isfinite(number)) return fieldError(key, "must be finite");
   if (number < min || number > max)
-    return fieldError(key, "= " + std::to_string(number) + " is outside " + rangeText(min, max));
+    return fieldError(key, "= " + numberText(number) + " is outside " + rangeText(min, max));
   return number;
 }
 
@@ -119,7 +127,7 @@ Result<std::vector<double>> JsonFields::numberArray(const char* key, std::size_t
       return fieldError(key, "must contain only finite numbers");
     const double number = element.toDouble();
     if (number < min || number > max)
-      return fieldError(key, "element " + std::to_string(number) + " is outside " + rangeText(min, max));
+      return fieldError(key, "element " + numberText(number) + " is outside " + rangeText(min, max));
     numbers.push_back(number);
   }
   return numbers;

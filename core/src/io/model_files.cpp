@@ -58,7 +58,7 @@ Result<CameraModel> cameraModelFromJson(const QJsonObject& json, const std::stri
     auto model = distortion.requiredString("model");
     if (!model) return model.status();
     if (model.value() != "brown") return distortion.fieldError("model", "must be \"brown\"");
-    auto k = distortion.numberArray("k", 5, -kInf, kInf, true);
+    auto k = distortion.numberArray("k", 5, -kMaxDistortionCoefficient, kMaxDistortionCoefficient, true);
     if (!k) return k.status();
     BrownDistortion brown;
     for (std::size_t i = 0; i < 5; ++i) brown.k[i] = k.value()[i];

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <optional>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -16,6 +17,23 @@ namespace docksight::core {
 namespace fs = std::filesystem;
 
 namespace {
+
+// The pixel format an image is (mono8, mono16, bgr8), or none for another type.
+std::optional<PixelFormat> pixelFormatOf(const cv::Mat& image) {
+  switch (image.type()) {
+    case CV_8UC1: return PixelFormat::Mono8;
+    case CV_16UC1: return PixelFormat::Mono16;
+    case CV_8UC3: return PixelFormat::Bgr8;
+    default: return std::nullopt;
+  }
+}
+
+// A number as a message shows it: short, exponent when large or small.
+std::string shortNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", value);
+  return text;
+}
 
 std::string framePath(const std::string& directory, std::uint64_t index) {
   char name[32];
@@ -28,16 +46,30 @@ std::string framePath(const std::string& directory, std::uint64_t index) {
 SequenceWriter::~SequenceWriter() = default;
 
 Result<std::unique_ptr<SequenceWriter>> SequenceWriter::create(const std::string& directory, const CameraModel& camera,
-                                                               const UuvModel& uuv) {
+                                                               const UuvModel& uuv, bool into_non_empty_directory) {
   std::error_code error;
-  if (fs::exists(fs::path(directory) / "frames.csv"))
-    return Status::error(directory + ": already holds a sequence (frames.csv); choose a new directory");
+  const fs::file_status status = fs::status(directory, error);
+  if (error && error != std::errc::no_such_file_or_directory)
+    return Status::error(directory + ": cannot use: " + error.message());
+  if (fs::exists(status)) {
+    if (!fs::is_directory(status)) return Status::error(directory + ": exists and is not a directory");
+    const fs::file_status frames_csv = fs::status(fs::path(directory) / "frames.csv", error);
+    if (fs::exists(frames_csv))
+      return Status::error(directory + ": already holds a sequence (frames.csv); choose a new directory");
+    const bool empty = fs::is_empty(directory, error);
+    if (error) return Status::error(directory + ": cannot read: " + error.message());
+    if (!empty && !into_non_empty_directory)
+      return Status::error(directory + ": is not empty and holds no sequence; choose a new directory (or --force to "
+                           "write into it)");
+  }
+  error.clear();
   fs::create_directories(fs::path(directory) / "frames", error);
   if (error) return Status::error(directory + ": cannot create: " + error.message());
   if (auto s = saveCameraModel((fs::path(directory) / "camera.json").string(), camera); !s) return s;
   if (auto s = saveUuvModel((fs::path(directory) / "uuv.json").string(), uuv); !s) return s;
   std::unique_ptr<SequenceWriter> writer(new SequenceWriter());
   writer->directory_ = directory;
+  writer->camera_ = camera;
   writer->uuv_ = uuv;
   auto frames = CsvWriter::create((fs::path(directory) / "frames.csv").string(),
                                   {"frame", "timestamp_s", "exposure_us", "gain_db", "significant_bits"});
@@ -50,6 +82,16 @@ Status SequenceWriter::write(const Frame& frame) {
   if (auto problem = frameProblem(frame); !problem.empty())
     return Status::error(directory_ + ": frame " + std::to_string(frame.sequence) + " not written: " + problem);
   const std::uint64_t index = frames_written_;
+  // camera.json says what the frames are: set from the first, held to by the others.
+  const auto format = pixelFormatOf(frame.image);
+  if (!format) return Status::error(directory_ + ": frame " + std::to_string(frame.sequence) + ": unsupported pixel type");
+  if (index == 0 && *format != camera_.pixel_format) {
+    camera_.pixel_format = *format;
+    if (auto s = saveCameraModel((fs::path(directory_) / "camera.json").string(), camera_); !s) return s;
+  } else if (*format != camera_.pixel_format) {
+    return Status::error(directory_ + ": frame " + std::to_string(index) + " is " + toString(*format) +
+                         ", the earlier frames " + toString(camera_.pixel_format));
+  }
   const std::string path = framePath(directory_, index);
   try {
     if (!cv::imwrite(path, frame.image)) return Status::error(path + ": cannot write the PNG");
@@ -78,9 +120,25 @@ Status SequenceWriter::write(const Frame& frame) {
 }
 
 Status SequenceWriter::finish() {
-  if (auto s = frames_csv_->flush(); !s) return s;
-  if (truth_csv_) return truth_csv_->flush();
+  if (truth_csv_)
+    if (auto s = truth_csv_->finish(); !s) return s;
+  return frames_csv_->finish();
   return Status::ok();
+}
+
+bool isSequenceFile(const std::string& directory, const std::string& path) {
+  std::error_code error;
+  const fs::path root = fs::weakly_canonical(directory, error);
+  if (error) return false;
+  const fs::path file = fs::weakly_canonical(path, error);
+  if (error) return false;
+  if (file.parent_path() == root) {
+    const std::string name = file.filename().string();
+    return name == "camera.json" || name == "uuv.json" || name == "frames.csv" || name == "truth.csv";
+  }
+  for (fs::path up = file.parent_path(); !up.empty() && up != up.root_path(); up = up.parent_path())
+    if (up == root / "frames") return true;
+  return false;
 }
 
 Result<std::vector<SequenceFrameInfo>> framesFromCsv(const CsvTable& table, const std::string& context) {
@@ -98,8 +156,22 @@ Result<std::vector<SequenceFrameInfo>> framesFromCsv(const CsvTable& table, cons
     const auto time = parseCsvNumber(row[static_cast<std::size_t>(time_col)]);
     const auto exposure = parseCsvNumber(row[static_cast<std::size_t>(exposure_col)]);
     const auto gain = parseCsvNumber(row[static_cast<std::size_t>(gain_col)]);
-    if (!frame || !time || !exposure || !gain || *frame < 0 || std::floor(*frame) != *frame || *exposure < 0)
-      return Status::error(context + ": row " + std::to_string(r + 1) + " has an invalid number");
+    const std::string row_name = context + ": row " + std::to_string(r + 1);
+    if (!frame || !time || !exposure || !gain) return Status::error(row_name + " has an invalid number");
+    if (*frame < 0 || std::floor(*frame) != *frame || *frame > kMaxFrameNumber)
+      return Status::error(row_name + ": 'frame' must be a whole number from 0 to " + shortNumber(kMaxFrameNumber));
+    if (*time < 0.0 || *time > kMaxTimestamp_s)
+      return Status::error(row_name + ": 'timestamp_s' " + shortNumber(*time) + " is outside 0.." +
+                           shortNumber(kMaxTimestamp_s) + " s");
+    if (!frames.empty() && *time < frames.back().timestamp_s)
+      return Status::error(row_name + ": 'timestamp_s' goes back in time (" + shortNumber(*time) + " after " +
+                           shortNumber(frames.back().timestamp_s) + ")");
+    if (*exposure < 0.0 || *exposure > kMaxExposure_us)
+      return Status::error(row_name + ": 'exposure_us' " + shortNumber(*exposure) + " is outside 0.." +
+                           shortNumber(kMaxExposure_us) + " us");
+    if (*gain < kMinGain_db || *gain > kMaxGain_db)
+      return Status::error(row_name + ": 'gain_db' " + shortNumber(*gain) + " is outside " +
+                           shortNumber(kMinGain_db) + ".." + shortNumber(kMaxGain_db) + " dB");
     info.frame = static_cast<std::uint64_t>(*frame);
     info.timestamp_s = *time;
     info.exposure_us = *exposure;
@@ -131,7 +203,10 @@ Result<cv::Mat> decodeFrameImage(std::span<const std::uint8_t> encoded, const st
 }
 
 Result<std::unique_ptr<SequenceReader>> SequenceReader::open(const std::string& directory) {
-  if (!fs::is_directory(directory)) return Status::error(directory + ": not a directory");
+  std::error_code error;
+  const bool is_directory = fs::is_directory(directory, error);
+  if (error) return Status::error(directory + ": cannot open: " + error.message());
+  if (!is_directory) return Status::error(directory + ": not a directory");
   std::unique_ptr<SequenceReader> reader(new SequenceReader());
   reader->directory_ = directory;
   auto camera = loadCameraModel((fs::path(directory) / "camera.json").string());
@@ -148,11 +223,15 @@ Result<std::unique_ptr<SequenceReader>> SequenceReader::open(const std::string& 
   if (!frames) return frames.status();
   reader->frames_ = std::move(frames).value();
   const std::string truth_path = (fs::path(directory) / "truth.csv").string();
-  if (fs::exists(truth_path)) {
+  const bool has_truth = fs::exists(truth_path, error);
+  if (error) return Status::error(truth_path + ": cannot open: " + error.message());
+  if (has_truth) {
     auto truth = readTruthCsv(truth_path, reader->uuv_);
     if (!truth) return truth.status();
     std::map<std::uint64_t, GroundTruth> by_frame;
-    for (auto& [frame, t] : truth.value()) by_frame.emplace(frame, std::move(t));
+    for (auto& [frame, t] : truth.value())
+      if (!by_frame.emplace(frame, std::move(t)).second)
+        return Status::error(truth_path + ": frame " + std::to_string(frame) + " has two rows");
     for (const auto& info : reader->frames_) {
       const auto it = by_frame.find(info.frame);
       if (it == by_frame.end())
@@ -178,6 +257,23 @@ Result<FramePtr> SequenceReader::read(std::size_t index) const {
     return Status::error(path + ": image is " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
                          ", camera.json says " + std::to_string(camera_.width_px) + "x" +
                          std::to_string(camera_.height_px));
+  const auto format = pixelFormatOf(image);
+  if (!format || *format != camera_.pixel_format)
+    return Status::error(path + ": the image is " + (format ? toString(*format) : std::string("of another type")) +
+                         ", camera.json says " + toString(camera_.pixel_format));
+  const int depth_bits = image.depth() == CV_16U ? 16 : 8;
+  if (info.significant_bits > depth_bits)
+    return Status::error(path + ": frames.csv gives " + std::to_string(info.significant_bits) +
+                         " significant bits for a " + std::to_string(depth_bits) + "-bit image");
+  if (info.significant_bits > 0 && info.significant_bits < depth_bits) {
+    double largest = 0.0;
+    cv::minMaxLoc(image.reshape(1), nullptr, &largest);
+    const double full_scale = std::ldexp(1.0, info.significant_bits) - 1.0;
+    if (largest > full_scale)
+      return Status::error(path + ": holds the value " + formatNumber(largest, 0) + ", above the " +
+                           formatNumber(full_scale, 0) + " that frames.csv's " + std::to_string(info.significant_bits) +
+                           " significant bits allow");
+  }
   auto frame = std::make_shared<Frame>();
   frame->image = image;
   frame->sequence = info.frame;
@@ -185,8 +281,7 @@ Result<FramePtr> SequenceReader::read(std::size_t index) const {
   frame->exposure_us = info.exposure_us;
   frame->gain_db = info.gain_db;
   frame->camera_id = directory_;
-  const int depth_bits = image.depth() == CV_16U ? 16 : 8;
-  frame->significant_bits = info.significant_bits > 0 ? std::min(info.significant_bits, depth_bits) : depth_bits;
+  frame->significant_bits = info.significant_bits > 0 ? info.significant_bits : depth_bits;
   if (!truth_.empty()) frame->truth = truth_[index];
   if (auto problem = frameProblem(*frame); !problem.empty()) return Status::error(path + ": " + problem);
   return FramePtr(std::move(frame));

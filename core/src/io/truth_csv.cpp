@@ -60,6 +60,8 @@ Status TruthCsvWriter::write(std::uint64_t frame, const GroundTruth& truth) {
 
 Status TruthCsvWriter::flush() { return csv_->flush(); }
 
+Status TruthCsvWriter::finish() { return csv_->finish(); }
+
 Result<std::vector<std::pair<std::uint64_t, GroundTruth>>> readTruthCsv(const std::string& path, const UuvModel& uuv) {
   auto table = readCsv(path);
   if (!table) return table.status();

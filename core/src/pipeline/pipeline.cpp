@@ -260,6 +260,18 @@ TrackerState Pipeline::trackerState() const { return tracker_->state(); }
 FrameResult Pipeline::process(const FramePtr& frame) {
   FrameResult result;
   if (!acquire(frame, result)) return result;
+  // No exception leaves a frame: a plugin that throws, or memory that runs out, fails this
+  // frame with the reason and the next frame starts afresh.
+  try {
+    runStages(frame, result);
+  } catch (const std::exception& e) {
+    result.frame_problem = std::string("processing failed: ") + e.what();
+    result.events.push_back("frame " + std::to_string(frame->sequence) + ": " + result.frame_problem);
+  }
+  return result;
+}
+
+void Pipeline::runStages(const FramePtr& frame, FrameResult& result) {
   StageLog log(result);
   const bool single_frame = settings_.mode == PipelineMode::SingleFrame;
   result.single_frame = single_frame;
@@ -290,7 +302,6 @@ FrameResult Pipeline::process(const FramePtr& frame) {
     if (result.measurement && result.measurement->valid && !result.measurement->homing_only)
       last_pose_ = result.measurement->pose;
   }
-  return result;
 }
 
 // Acquire: the frame and its stamps; false when no stage can read it (the reason is an event).
@@ -305,7 +316,13 @@ bool Pipeline::acquire(const FramePtr& frame, FrameResult& result) const {
   result.timestamp_ns = frame->timestamp_ns;
   result.exposure_us = frame->exposure_us;
   result.gain_db = frame->gain_db;
-  if (auto problem = frameProblem(*frame); !problem.empty()) {
+  std::string problem = frameProblem(*frame);
+  const CameraModel& camera = components_.camera;
+  if (problem.empty() && (frame->image.cols != camera.width_px || frame->image.rows != camera.height_px))
+    problem = "the image is " + std::to_string(frame->image.cols) + "x" + std::to_string(frame->image.rows) +
+              ", the camera model " + std::to_string(camera.width_px) + "x" + std::to_string(camera.height_px);
+  if (!problem.empty()) {
+    result.frame_problem = problem;
     result.events.push_back("frame " + std::to_string(frame->sequence) + " skipped: " + problem);
     return false;
   }

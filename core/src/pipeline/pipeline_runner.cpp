@@ -71,13 +71,23 @@ void PipelineRunner::acquisitionLoop() {
     if (commands.exposure_us || commands.gain_db || commands.source_parameters)
       if (auto s = pipeline_->applySourceCommands(commands); !s)
         Q_EMIT commandFailed(QString::fromStdString(s.message()));
-    auto frame = pipeline_->source()->grab();
-    if (!frame) {
-      if (frame.status().code() == StatusCode::Timeout) {
+    Result<FramePtr> frame = Status::error("no frame");
+    try {
+      frame = pipeline_->source()->grab();
+    } catch (const std::exception& e) {
+      // A source's failure, however it fails, ends acquisition with its reason.
+      frame = Status::error(std::string("the source failed: ") + e.what());
+    }
+    if (!frame && frame.status().code() != StatusCode::EndOfStream) {
+      {
         std::lock_guard lock(result_mutex_);
         ++counters_.acquisition_errors;
-        continue;
       }
+      // No frame carries this reason; the signal does (queued, so a view never misses it).
+      Q_EMIT sourceFailed(QString::fromStdString(frame.error()));
+      if (frame.status().code() == StatusCode::Timeout) continue;
+    }
+    if (!frame) {
       {
         std::lock_guard lock(frame_mutex_);
         source_done_ = true;
@@ -135,6 +145,7 @@ void PipelineRunner::processingLoop() {
       latest_ = result;
       values_ = std::move(values);
       ++counters_.frames_processed;
+      if (!result->frame_problem.empty()) ++counters_.frames_refused;
       counters_.processing_fps = rate.tick();
       counters_.last_latency_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
       counters_.stage_us.clear();

@@ -1,6 +1,7 @@
 #include "docksight/simulator/simulation_run.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "docksight/io/sequence.hpp"
 #include "docksight/simulator/simulator.hpp"
@@ -9,7 +10,7 @@ namespace docksight::core {
 
 Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, const CameraModel& camera,
                                            const UuvModel& uuv,
-                                           const std::function<void(std::size_t, std::size_t)>& progress) {
+                                           const std::function<bool(std::size_t, std::size_t)>& progress) {
   if (options.out_directory.empty()) return Status::error("simulate: no output directory given");
   if (options.exposure_us && !(std::isfinite(*options.exposure_us) && *options.exposure_us >= SceneRenderer::kMinExposure_us &&
                                *options.exposure_us <= SceneRenderer::kMaxExposure_us)) {
@@ -17,10 +18,16 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
   }
   auto scenario = makeScenario(options.scenario, options.scenario_options);
   if (!scenario) return scenario.status();
-  SceneRenderer renderer(camera, uuv);
-  if (auto why = renderer.problem()) return Status::error("simulate: " + *why);
-  auto writer = SequenceWriter::create(options.out_directory, camera, uuv);
+  std::optional<SceneRenderer> renderer;
+  try {
+    renderer.emplace(camera, uuv);
+  } catch (const std::exception& e) {  // e.g. no memory for a camera this large
+    return Status::error(std::string("simulate: cannot set up the renderer: ") + e.what());
+  }
+  if (auto why = renderer->problem()) return Status::error("simulate: " + *why);
+  auto writer = SequenceWriter::create(options.out_directory, camera, uuv, options.into_non_empty_directory);
   if (!writer) return writer.status();
+  SimulationRunSummary summary;
 
   const std::size_t total = scenario.value()->frameCount();
   for (std::size_t index = 0; index < total; ++index) {
@@ -33,14 +40,21 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
     request.seed = options.scenario_options.seed;
     request.frame_index = index;
     request.timestamp_ns = sample->timestamp_ns;
-    request.exposure_us = options.exposure_us ? std::round(*options.exposure_us) : renderer.autoExposure_us(request);
-    auto frame = renderer.render(request);
+    Result<Frame> frame = Status::error("no frame");
+    try {
+      request.exposure_us = options.exposure_us ? std::round(*options.exposure_us) : renderer->autoExposure_us(request);
+      frame = renderer->render(request);
+    } catch (const std::exception& e) {
+      frame = Status::error(std::string("cannot be rendered: ") + e.what());
+    }
     if (!frame) return Status::error("simulate: frame " + std::to_string(index) + ": " + frame.error());
     if (Status written = writer.value()->write(frame.value()); !written) return written;
-    if (progress) progress(index + 1, total);
+    if (progress && !progress(index + 1, total)) {
+      summary.stopped = index + 1 < total;
+      break;
+    }
   }
   if (Status finished = writer.value()->finish(); !finished) return finished;
-  SimulationRunSummary summary;
   summary.frames_written = writer.value()->framesWritten();
   summary.directory = options.out_directory;
   return summary;

@@ -1,5 +1,6 @@
 #include "sequence_source.hpp"
 
+#include <algorithm>
 #include <thread>
 
 #include "plugin_metadata.hpp"
@@ -13,6 +14,7 @@ const core::ParameterBinder<SequenceSettings>& sequenceParameterBinder() {
   static const core::ParameterBinder<S> binder(core::schemaFromMetadataJson(kMetadataJson),
                                                {{"path", &S::path},
                                                 {"real_time", &S::real_time},
+                                                {"max_gap_s", &S::max_gap_s},
                                                 {"loop", &S::loop},
                                                 {"start_frame", &S::start_frame}});
   return binder;
@@ -54,7 +56,7 @@ Status SequenceSource::open() {
 Status SequenceSource::start() {
   if (!reader_) return Status::error("the source is not open");
   running_ = true;
-  wall_start_.reset();
+  last_due_.reset();
   return Status::ok();
 }
 
@@ -73,20 +75,26 @@ core::Result<core::FramePtr> SequenceSource::grab() {
   if (next_index_ >= reader_->frameCount()) {
     if (!settings_.loop) return Status::endOfStream();
     next_index_ = 0;
-    wall_start_.reset();
+    last_due_.reset();
   }
   auto frame = reader_->read(next_index_++);
   if (!frame) return frame.status();
   if (settings_.real_time) {
+    // Each frame is due its recorded gap after the last one, but never more than max_gap_s;
+    // a player that fell more than a second behind picks up from now rather than rushing.
     const double t_s = frame.value()->timestamp_s();
-    if (!wall_start_) {
-      wall_start_ = std::chrono::steady_clock::now();
-      first_timestamp_s_ = t_s;
+    const auto now = std::chrono::steady_clock::now();
+    if (!last_due_) {
+      last_due_ = now;
     } else {
-      const auto due = *wall_start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                          std::chrono::duration<double>(t_s - first_timestamp_s_));
+      const double gap_s = std::clamp(t_s - last_timestamp_s_, 0.0, settings_.max_gap_s);
+      auto due = *last_due_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                  std::chrono::duration<double>(gap_s));
+      if (due < now - std::chrono::seconds(1)) due = now;
       std::this_thread::sleep_until(due);
+      last_due_ = due;
     }
+    last_timestamp_s_ = t_s;
   }
   last_exposure_us_ = frame.value()->exposure_us;
   last_gain_db_ = frame.value()->gain_db;

@@ -16,6 +16,7 @@ namespace docksight::plugins::sequence {
 struct SequenceSettings final {
   std::string path;
   bool real_time{};
+  double max_gap_s{};
   bool loop{};
   std::size_t start_frame{};
 };
@@ -47,8 +48,9 @@ class SequenceSource final : public core::FrameSource {
   bool running_ = false;
   double last_exposure_us_ = 0.0;
   double last_gain_db_ = 0.0;
-  std::optional<std::chrono::steady_clock::time_point> wall_start_;
-  double first_timestamp_s_ = 0.0;
+  // Real-time pacing: when the last frame was due, and its timestamp.
+  std::optional<std::chrono::steady_clock::time_point> last_due_;
+  double last_timestamp_s_ = 0.0;
 };
 
 }  // namespace docksight::plugins::sequence

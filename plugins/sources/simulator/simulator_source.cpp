@@ -120,7 +120,12 @@ Status SimulatorSource::open() {
   if (!uuv) return Status::error("simulator: " + uuv.error());
   auto scenario = core::makeScenario(settings_.scenario, scenarioOptions());
   if (!scenario) return Status::error("simulator: " + scenario.error());
-  auto renderer = std::make_unique<core::SceneRenderer>(camera.value(), uuv.value());
+  std::unique_ptr<core::SceneRenderer> renderer;
+  try {
+    renderer = std::make_unique<core::SceneRenderer>(camera.value(), uuv.value());
+  } catch (const std::exception& e) {  // e.g. no memory for a camera this large
+    return Status::error(std::string("simulator: cannot set up the renderer: ") + e.what());
+  }
   if (auto why = renderer->problem()) return Status::error("simulator: " + *why);
   camera_ = camera.value();
   uuv_ = uuv.value();
@@ -181,7 +186,12 @@ Result<core::FramePtr> SimulatorSource::grab() {
     next_due_ = std::max(next_due_, std::chrono::steady_clock::now() - std::chrono::seconds(1)) +
                 std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(period_s));
   }
-  auto frame = renderer_->render(request);
+  Result<core::Frame> frame = Status::error("simulator: no frame");
+  try {
+    frame = renderer_->render(request);
+  } catch (const std::exception& e) {  // e.g. no memory for the frame
+    return Status::error("simulator: frame " + std::to_string(sequence_) + " cannot be rendered: " + e.what());
+  }
   if (!frame) return frame.status();
   frame->camera_id = kPluginId;
   ++next_index_;

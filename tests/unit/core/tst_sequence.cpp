@@ -116,10 +116,32 @@ void TestSequence::roundTrip() {
 void TestSequence::refusesToOverwrite() {
   QTemporaryDir dir;
   const std::string path = dir.filePath("seq").toStdString();
-  QVERIFY(SequenceWriter::create(path, smallCamera(), twoLedModel()));
-  const auto again = SequenceWriter::create(path, smallCamera(), twoLedModel());
-  QVERIFY(!again);
-  QVERIFY(QString::fromStdString(again.error()).contains("already holds a sequence"));
+  auto first = SequenceWriter::create(path, smallCamera(), twoLedModel());
+  QVERIFY(first);
+  QVERIFY(first.value()->write(*makeFrame(0, CV_8UC1, 8, false)));
+  QVERIFY(first.value()->finish());
+  // A sequence is never written over, not even when asked to write into a full directory.
+  for (const bool into_non_empty : {false, true}) {
+    const auto again = SequenceWriter::create(path, smallCamera(), twoLedModel(), into_non_empty);
+    QVERIFY(!again);
+    QVERIFY(QString::fromStdString(again.error()).contains("already holds a sequence"));
+  }
+  // Another directory with files in it: only when asked.
+  const std::string other = dir.filePath("other").toStdString();
+  QVERIFY(QDir().mkpath(QString::fromStdString(other)));
+  QFile note(QString::fromStdString(other + "/camera.json"));
+  QVERIFY(note.open(QIODevice::WriteOnly));
+  note.write("{\"keep\": true}");
+  note.close();
+  const auto refused = SequenceWriter::create(other, smallCamera(), twoLedModel());
+  QVERIFY(!refused);
+  QVERIFY2(QString::fromStdString(refused.error()).contains("not empty"), refused.error().c_str());
+  QVERIFY(note.open(QIODevice::ReadOnly));
+  QCOMPARE(note.readAll(), QByteArray("{\"keep\": true}"));  // untouched
+  note.close();
+  QVERIFY(SequenceWriter::create(other, smallCamera(), twoLedModel(), true));
+  // A dropped writer (a failed run) leaves no frames.csv: no half sequence.
+  QVERIFY(!QFile::exists(QString::fromStdString(other + "/frames.csv")));
 }
 
 void TestSequence::damagedDirectories_data() {

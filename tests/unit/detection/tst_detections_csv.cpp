@@ -42,6 +42,8 @@ class TestDetectionsCsv final : public QObject {
     result.identities.clear();
     QVERIFY(writer.value()->write(result, uuv).isOk());  // no detection: no row
     QVERIFY(writer.value()->flush().isOk());
+    QVERIFY(!QFile::exists(QString::fromStdString(path)));  // not at its name before finish()
+    QVERIFY(writer.value()->finish().isOk());
 
     auto table = readCsv(path);
     QVERIFY2(table.isOk(), table.error().c_str());

@@ -104,8 +104,11 @@ void TrackerPanel::addEvent(double time_s, const QString& text, const QColor& co
   while (events_->count() > max_events_) delete events_->takeItem(events_->count() - 1);
 }
 
+void TrackerPanel::showWarning(const QString& text) { addEvent(last_time_s_, text, QColor(208, 48, 48)); }
+
 void TrackerPanel::showResult(const core::FrameResult& result) {
   const double time_s = result.timestamp_ns * 1e-9;
+  last_time_s_ = time_s;
   const QColor colour = colourForState(result.state);
   state_->setText(QString::fromStdString(core::toString(result.state)));
   QPalette palette = state_->palette();
@@ -115,6 +118,8 @@ void TrackerPanel::showResult(const core::FrameResult& result) {
   if (result.frame || result.timestamp_ns != 0) timeline_->addSample(time_s, result.state);
 
   for (const auto& event : result.events) addEvent(time_s, QString::fromStdString(event), colour.darker(130));
+  if (!result.frame_problem.empty() && result.events.empty())
+    addEvent(time_s, QString::fromStdString("frame skipped: " + result.frame_problem), QColor(208, 48, 48));
   // The console may skip frames; a state change whose reason was in a skipped frame still
   // shows in the timeline.
   if (last_state_ && *last_state_ != result.state && result.events.empty())

@@ -22,15 +22,16 @@ HealthBar::HealthBar(QWidget* parent) : QWidget(parent) {
 void HealthBar::showCounters(const core::RunnerCounters& counters, double view_fps) {
   const bool dropping = counters.frames_dropped > last_dropped_;
   last_dropped_ = counters.frames_dropped;
+  // Errors: the source's failures and timeouts, and frames no stage could use.
+  const std::uint64_t errors = counters.acquisition_errors + counters.frames_refused;
   rates_->setText(tr("acquired %1 fps  processed %2 fps  view %3 fps  dropped %4  errors %5  latency %6 ms")
                       .arg(counters.acquisition_fps, 0, 'f', 1)
                       .arg(counters.processing_fps, 0, 'f', 1)
                       .arg(view_fps, 0, 'f', 1)
                       .arg(counters.frames_dropped)
-                      .arg(counters.acquisition_errors)
+                      .arg(errors)
                       .arg(counters.last_latency_us / 1000.0, 0, 'f', 1));
-  rates_->setStyleSheet(dropping || counters.acquisition_errors > 0 ? QStringLiteral("color: #d03030")
-                                                                    : QString());
+  rates_->setStyleSheet(dropping || errors > 0 ? QStringLiteral("color: #d03030") : QString());
   QStringList stages;
   for (const auto& [stage, duration_us] : counters.stage_us)
     stages << QStringLiteral("%1 %2 ms").arg(QString::fromStdString(stage)).arg(duration_us / 1000.0, 0, 'f', 2);

@@ -274,6 +274,10 @@ void MainWindow::wireSession() {
     parameters_->showCommandFailure(m);
     showMessage(m, true);
   }));
+  session_connections_.push_back(connect(&runner, &core::PipelineRunner::sourceFailed, this,
+                                         [this](const QString& reason) {
+                                           tracker_->showWarning(tr("source: %1").arg(reason));
+                                         }));
   session_connections_.push_back(connect(&runner, &core::PipelineRunner::sourceFinished, this,
                                          [this](const QString& reason) {
                                            showMessage(tr("source finished: %1").arg(reason), false);

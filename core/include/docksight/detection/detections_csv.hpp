@@ -6,7 +6,6 @@
 // identified.
 #include <cstdint>
 #include <memory>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,6 +28,8 @@ class DetectionsCsvWriter final {
   Status write(std::uint64_t frame, const std::vector<Detection>& detections,
                const std::vector<std::string>& led_ids);
   Status flush();
+  // The file appears, whole, at its name (see CsvWriter).
+  Status finish();
 
  private:
   explicit DetectionsCsvWriter(std::unique_ptr<CsvWriter> csv) : csv_(std::move(csv)) {}

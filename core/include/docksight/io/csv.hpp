@@ -1,30 +1,35 @@
 #pragma once
 // Minimal CSV: comma separated, a header row, no quoting needed for DockSight's own files
 // (fields never contain commas; text fields with commas are refused on writing).
-#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "docksight/io/output_file.hpp"
 #include "docksight/status.hpp"
 
 namespace docksight::core {
 
+// Writes through an OutputFile: the target appears, whole, at finish(); a writer dropped
+// before that (an error part-way) leaves an existing file as it was.
 class CsvWriter final {
  public:
   static Result<std::unique_ptr<CsvWriter>> create(const std::string& path, std::vector<std::string> columns);
-  // One row, in column order; values must not contain commas or newlines.
+  // One row, in column order; values must not contain commas or newlines. A row is written
+  // whole or not at all.
   Status writeRow(const std::vector<std::string>& values);
   Status flush();
+  // Every row written is in the file at its name; no row may follow.
+  Status finish();
   const std::vector<std::string>& columns() const { return columns_; }
 
  private:
   CsvWriter() = default;
-  std::string path_;
-  std::ofstream stream_;
+  std::unique_ptr<OutputFile> file_;
   std::vector<std::string> columns_;
+  std::string line_;  // reused for each row
 };
 
 struct CsvTable final {

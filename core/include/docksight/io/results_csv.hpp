@@ -18,6 +18,8 @@ class ResultsCsvWriter final {
   static Result<std::unique_ptr<ResultsCsvWriter>> create(const std::string& path);
   Status write(const FrameResult& result);
   Status flush() { return csv_->flush(); }
+  // The file appears, whole, at its name (see CsvWriter).
+  Status finish() { return csv_->finish(); }
   static std::vector<std::string> columns();
 
  private:

@@ -20,25 +20,38 @@ class TruthCsvWriter;
 
 class SequenceWriter final {
  public:
-  // Creates `directory` (and frames/); refuses a directory that already holds frames.csv so
-  // that no recording is overwritten by accident.
-  static Result<std::unique_ptr<SequenceWriter>> create(const std::string& directory,
-                                                        const CameraModel& camera, const UuvModel& uuv);
+  // Creates `directory` (and frames/). Refuses a directory that already holds a sequence
+  // (frames.csv), so that no recording is overwritten by accident, and one that holds anything
+  // else unless `into_non_empty_directory`. camera.json takes its pixel format from the first
+  // frame; every frame must have it.
+  static Result<std::unique_ptr<SequenceWriter>> create(const std::string& directory, const CameraModel& camera,
+                                                        const UuvModel& uuv, bool into_non_empty_directory = false);
   ~SequenceWriter();
   // Writes the frame's PNG (8- or 16-bit), its frames.csv row and, when it carries ground
   // truth, its truth.csv row. Frames are numbered in the order written.
   Status write(const Frame& frame);
+  // frames.csv and truth.csv appear, whole, with every frame written; without finish() the
+  // directory holds no sequence (no frames.csv).
   Status finish();
   std::size_t framesWritten() const { return frames_written_; }
 
  private:
   SequenceWriter() = default;
   std::string directory_;
+  CameraModel camera_;
   UuvModel uuv_;
   std::unique_ptr<CsvWriter> frames_csv_;
   std::unique_ptr<TruthCsvWriter> truth_csv_;
   std::size_t frames_written_ = 0;
 };
+
+// What a frames.csv row may say: beyond these the recording is implausible (a timestamp that
+// would not fit the nanosecond clock, an exposure of hours, a gain no camera has).
+inline constexpr double kMaxFrameNumber = 1.0e12;
+inline constexpr double kMaxTimestamp_s = 9.0e9;
+inline constexpr double kMaxExposure_us = 1.0e8;
+inline constexpr double kMinGain_db = -60.0;
+inline constexpr double kMaxGain_db = 100.0;
 
 struct SequenceFrameInfo final {
   std::uint64_t frame = 0;
@@ -48,7 +61,13 @@ struct SequenceFrameInfo final {
   int significant_bits = 0;  // 0: the PNG's own depth (8 or 16)
 };
 
-// frames.csv's rows (a parsed table); `context` (the file name) begins every message.
+// True when `path` is one of the files of the sequence directory `directory` (camera.json,
+// uuv.json, frames.csv, truth.csv, anything under frames/): an output that would overwrite it
+// is refused.
+bool isSequenceFile(const std::string& directory, const std::string& path);
+
+// frames.csv's rows (a parsed table); `context` (the file name) begins every message. Frame
+// numbers increase, timestamps do not go back, and every value is within the limits above.
 Result<std::vector<SequenceFrameInfo>> framesFromCsv(const CsvTable& table, const std::string& context);
 
 // A frame's image from its encoded file contents (PNG, 8- or 16-bit, mono or BGR).
@@ -82,6 +101,8 @@ class TruthCsvWriter final {
   static Result<std::unique_ptr<TruthCsvWriter>> create(const std::string& path, const UuvModel& uuv);
   Status write(std::uint64_t frame, const GroundTruth& truth);
   Status flush();
+  // The file appears, whole, at its name (see CsvWriter).
+  Status finish();
 
  private:
   TruthCsvWriter() = default;

@@ -90,7 +90,8 @@ class Pipeline final {
   // Grabs one frame, processes it and applies the resulting commands to the source.
   Result<FrameResult> step();
   // Runs every stage on one frame. Never throws; a failing stage adds an event and the later
-  // stages see its absence.
+  // stages see its absence. A frame no stage can use (unreadable, or another size than the
+  // camera model) is skipped with the reason in FrameResult::frame_problem.
   FrameResult process(const FramePtr& frame);
   // The exposure/gain the last process() wants the source to apply (once; then cleared).
   SourceCommands takeSourceCommands();
@@ -134,6 +135,7 @@ class Pipeline final {
 
   // The stages' glue: what each stage reads from the frame and from the one before.
   bool acquire(const FramePtr& frame, FrameResult& result) const;
+  void runStages(const FramePtr& frame, FrameResult& result);
   DetectorInput detectorInputFor(const Frame& frame) const;
   void track(const Frame& frame, FrameResult& result, StageLog& log);
   std::vector<std::size_t> identificationCandidates(const FrameResult& result) const;

@@ -26,7 +26,8 @@ struct RunnerCounters final {
   std::uint64_t frames_acquired = 0;
   std::uint64_t frames_processed = 0;
   std::uint64_t frames_dropped = 0;     // replaced before processing reached them
-  std::uint64_t acquisition_errors = 0;
+  std::uint64_t acquisition_errors = 0; // the source failed or timed out
+  std::uint64_t frames_refused = 0;     // frames no stage could use (FrameResult::frame_problem)
   double acquisition_fps = 0.0;         // over the last second of wall time
   double processing_fps = 0.0;
   double last_latency_us = 0.0;         // grab to published, last frame
@@ -88,6 +89,9 @@ class PipelineRunner final : public QObject {
   void resultAvailable();
   // The source ended (end of a recording) or failed; the runner has stopped acquiring.
   void sourceFinished(const QString& reason);
+  // The source failed, or timed out, with the reason. A failure then ends acquisition
+  // (sourceFinished); a timeout does not.
+  void sourceFailed(const QString& reason);
   void commandFailed(const QString& message);
 
  private:

@@ -21,17 +21,21 @@ struct SimulationRunOptions final {
   // (the brightest LED's peak near full scale), as an operator would have set it.
   std::optional<double> exposure_us;
   double gain_db = 0.0;
+  // Write into a directory that holds other files (never into an existing sequence).
+  bool into_non_empty_directory = false;
 };
 
 struct SimulationRunSummary final {
   std::size_t frames_written = 0;
   std::string directory;
+  bool stopped = false;  // `progress` asked to stop before the last frame
 };
 
 // Renders every sample of the scenario and writes it. `progress` (optional) is called after
-// each frame with (frames done, frames total).
+// each frame with (frames done, frames total) and returns false to stop there: the frames
+// written so far are a complete sequence.
 Result<SimulationRunSummary> runSimulation(
     const SimulationRunOptions& options, const CameraModel& camera, const UuvModel& uuv,
-    const std::function<void(std::size_t, std::size_t)>& progress = {});
+    const std::function<bool(std::size_t, std::size_t)>& progress = {});
 
 }  // namespace docksight::core

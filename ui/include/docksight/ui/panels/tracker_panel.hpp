@@ -28,6 +28,9 @@ class TrackerPanel final : public QWidget {
 
   void setModel(const core::UuvModel& uuv);
   void showResult(const core::FrameResult& result);
+  // A warning that came with no frame (the source failed or timed out), at the last frame's
+  // time, in red.
+  void showWarning(const QString& text);
   void clearHistory();
 
   // The text a value shows, by key: state, leds, detections, range, bearing, elevation, roll,
@@ -45,6 +48,7 @@ class TrackerPanel final : public QWidget {
   std::map<QString, QLabel*> values_;
   std::size_t led_count_ = 0;
   std::optional<core::TrackerState> last_state_;
+  double last_time_s_ = 0.0;
   int max_events_ = 500;
 };
 
