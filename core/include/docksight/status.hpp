@@ -2,6 +2,7 @@
 // Status and Result: how every fallible DockSight call reports failure. A failure carries a
 // message meant for an operator (what failed and why), never an exception across a plugin
 // boundary.
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <utility>
@@ -32,6 +33,14 @@ class [[nodiscard]] Status final {
   StatusCode code_ = StatusCode::Ok;
   std::string message_;
 };
+
+// A number as a message shows it: short, with an exponent when very large or small (1e+308,
+// not three hundred digits).
+inline std::string shortNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", value);
+  return text;
+}
 
 // A value or the Status saying why there is none.
 template <typename T>

@@ -54,13 +54,6 @@ Status JsonFields::fieldError(const char* key, const std::string& reason) const 
 
 namespace {
 
-// A number as a message shows it: short, exponent when large or small.
-std::string numberText(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
-
 std::string rangeText(double min, double max) {
   const auto fmt = [](double v) {
     if (v == std::numeric_limits<double>::infinity()) return std::string("inf");
@@ -82,7 +75,7 @@ Result<double> JsonFields::requiredNumber(const char* key, double min, double ma
   const double number = v.toDouble();
   if (!std::isfinite(number)) return fieldError(key, "must be finite");
   if (number < min || number > max)
-    return fieldError(key, "= " + numberText(number) + " is outside " + rangeText(min, max));
+    return fieldError(key, "= " + shortNumber(number) + " is outside " + rangeText(min, max));
   return number;
 }
 
@@ -127,7 +120,7 @@ Result<std::vector<double>> JsonFields::numberArray(const char* key, std::size_t
       return fieldError(key, "must contain only finite numbers");
     const double number = element.toDouble();
     if (number < min || number > max)
-      return fieldError(key, "element " + numberText(number) + " is outside " + rangeText(min, max));
+      return fieldError(key, "element " + shortNumber(number) + " is outside " + rangeText(min, max));
     numbers.push_back(number);
   }
   return numbers;

@@ -28,13 +28,6 @@ std::optional<PixelFormat> pixelFormatOf(const cv::Mat& image) {
   }
 }
 
-// A number as a message shows it: short, exponent when large or small.
-std::string shortNumber(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", value);
-  return text;
-}
-
 std::string framePath(const std::string& directory, std::uint64_t index) {
   char name[32];
   std::snprintf(name, sizeof name, "%06llu.png", static_cast<unsigned long long>(index));

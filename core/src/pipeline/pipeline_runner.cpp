@@ -59,6 +59,18 @@ void PipelineRunner::stop() {
   pipeline_->stop();
 }
 
+// A live control on the processing thread: a refusal, or anything it throws, is reported and
+// the pipeline goes on with what it had.
+void PipelineRunner::runCommand(const std::function<Status(Pipeline&)>& command) {
+  Status status = Status::ok();
+  try {
+    status = command(*pipeline_);
+  } catch (const std::exception& e) {
+    status = Status::error(std::string("the change failed: ") + e.what());
+  }
+  if (!status) Q_EMIT commandFailed(QString::fromStdString(status.message()));
+}
+
 void PipelineRunner::acquisitionLoop() {
   RateMeter rate;
   while (!stopping_) {
@@ -126,8 +138,7 @@ void PipelineRunner::processingLoop() {
       std::lock_guard lock(commands_mutex_);
       commands.swap(commands_);
     }
-    for (auto& command : commands)
-      if (auto s = command(*pipeline_); !s) Q_EMIT commandFailed(QString::fromStdString(s.message()));
+    for (auto& command : commands) runCommand(command);
 
     const auto started = Clock::now();
     auto result = std::make_shared<FrameResult>(pipeline_->process(frame));
@@ -188,7 +199,7 @@ ParameterSet PipelineRunner::valuesOf(const std::string& owner) const {
 
 void PipelineRunner::enqueue(std::function<Status(Pipeline&)> command) {
   if (!running_) {
-    if (auto s = command(*pipeline_); !s) Q_EMIT commandFailed(QString::fromStdString(s.message()));
+    runCommand(command);
     std::lock_guard lock(result_mutex_);
     for (const auto& owner : owners_) values_[owner] = pipeline_->valuesOf(owner);
     return;

@@ -125,10 +125,10 @@ struct SceneRenderer::Impl final {
     if (auto why = request.conditions.validate(uuv.leds.size())) return "scene conditions: " + *why;
     if (!std::isfinite(request.exposure_us) || request.exposure_us < kMinExposure_us ||
         request.exposure_us > kMaxExposure_us) {
-      return "exposure_us must be between 1 us and 2 s, got " + std::to_string(request.exposure_us);
+      return "exposure_us must be between 1 us and 2 s, got " + shortNumber(request.exposure_us);
     }
     if (!std::isfinite(request.gain_db) || request.gain_db < 0.0 || request.gain_db > kMaxGain_db) {
-      return "gain_db must be between 0 and 24 dB, got " + std::to_string(request.gain_db);
+      return "gain_db must be between 0 and 24 dB, got " + shortNumber(request.gain_db);
     }
     return std::nullopt;
   }

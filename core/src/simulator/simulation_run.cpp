@@ -5,26 +5,30 @@
 
 #include "docksight/io/sequence.hpp"
 #include "docksight/simulator/simulator.hpp"
+#include "sensor_model.hpp"
 
 namespace docksight::core {
 
 Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, const CameraModel& camera,
                                            const UuvModel& uuv,
                                            const std::function<bool(std::size_t, std::size_t)>& progress) {
-  if (options.out_directory.empty()) return Status::error("simulate: no output directory given");
+  if (options.out_directory.empty()) return Status::error("no output directory given");
   if (options.exposure_us && !(std::isfinite(*options.exposure_us) && *options.exposure_us >= SceneRenderer::kMinExposure_us &&
                                *options.exposure_us <= SceneRenderer::kMaxExposure_us)) {
-    return Status::error("simulate: exposure must be between 1 us and 2000000 us");
+    return Status::error("exposure must be between 1 us and 2000000 us");
   }
+  if (!(std::isfinite(options.gain_db) && options.gain_db >= 0.0 && options.gain_db <= simulator::kMaxGain_db))
+    return Status::error("gain must be between 0 and " + shortNumber(simulator::kMaxGain_db) + " dB, got " +
+                         shortNumber(options.gain_db));
   auto scenario = makeScenario(options.scenario, options.scenario_options);
   if (!scenario) return scenario.status();
   std::optional<SceneRenderer> renderer;
   try {
     renderer.emplace(camera, uuv);
   } catch (const std::exception& e) {  // e.g. no memory for a camera this large
-    return Status::error(std::string("simulate: cannot set up the renderer: ") + e.what());
+    return Status::error(std::string("cannot set up the renderer: ") + e.what());
   }
-  if (auto why = renderer->problem()) return Status::error("simulate: " + *why);
+  if (auto why = renderer->problem()) return Status::error(*why);
   auto writer = SequenceWriter::create(options.out_directory, camera, uuv, options.into_non_empty_directory);
   if (!writer) return writer.status();
   SimulationRunSummary summary;
@@ -47,7 +51,7 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
     } catch (const std::exception& e) {
       frame = Status::error(std::string("cannot be rendered: ") + e.what());
     }
-    if (!frame) return Status::error("simulate: frame " + std::to_string(index) + ": " + frame.error());
+    if (!frame) return Status::error("frame " + std::to_string(index) + ": " + frame.error());
     if (Status written = writer.value()->write(frame.value()); !written) return written;
     if (progress && !progress(index + 1, total)) {
       summary.stopped = index + 1 < total;

@@ -98,6 +98,7 @@ class PipelineRunner final : public QObject {
   void acquisitionLoop();
   void processingLoop();
   void enqueue(std::function<Status(Pipeline&)> command);
+  void runCommand(const std::function<Status(Pipeline&)>& command);
 
   std::unique_ptr<Pipeline> pipeline_;
   std::vector<std::string> owners_;
