@@ -18,19 +18,6 @@ void addPipelineRunOptions(QCommandLineParser& parser) {
   parser.addOption({"detections-out", "Write every fused detection of every frame to this CSV.", "file"});
 }
 
-std::unique_ptr<core::PluginRegistry> loadPlugins() {
-  core::PluginContext context;
-  context.resource_dir = core::defaultResourceDirectory();
-  context.log = [](core::LogLevel level, const std::string& message) {
-    if (level >= core::LogLevel::Warning) std::fprintf(stderr, "%s\n", message.c_str());
-  };
-  auto registry = std::make_unique<core::PluginRegistry>(context);
-  registry->loadDirectory(core::PluginRegistry::defaultPluginDirectory());
-  for (const auto& rejected : registry->rejected())
-    std::fprintf(stderr, "warning: plugin %s rejected: %s\n", rejected.path.c_str(), rejected.reason.c_str());
-  return registry;
-}
-
 core::Result<core::Configuration> runConfigurationFrom(const QCommandLineParser& parser,
                                                        const core::PluginRegistry& registry) {
   auto configuration = core::configurationFrom(parser, registry);
@@ -44,7 +31,7 @@ PipelineSetup setUpPipeline(const QCommandLineParser& parser,
                             const std::function<void(core::Configuration&)>& adjust) {
   PipelineSetup setup;
   PipelineSession session;
-  session.registry = loadPlugins();
+  session.registry = core::loadInstalledPlugins();
   auto configuration = runConfigurationFrom(parser, *session.registry);
   if (!configuration) {
     setup.exit_code = 2;

@@ -20,9 +20,6 @@ namespace docksight::cli {
 // --detections-out.
 void addPipelineRunOptions(QCommandLineParser& parser);
 
-// The plugins of the installed plugin directory; rejected ones are reported on stderr.
-std::unique_ptr<core::PluginRegistry> loadPlugins();
-
 // The configuration the options describe (core::configurationFrom), with --single-frame.
 core::Result<core::Configuration> runConfigurationFrom(const QCommandLineParser& parser,
                                                        const core::PluginRegistry& registry);

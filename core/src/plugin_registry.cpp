@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <filesystem>
 
 #include <QJsonArray>
@@ -220,6 +221,19 @@ fs::path executableDirectory() {
 
 std::string PluginRegistry::defaultPluginDirectory() {
   return (executableDirectory().parent_path() / DOCKSIGHT_PLUGIN_SUBDIR).lexically_normal().string();
+}
+
+std::unique_ptr<PluginRegistry> loadInstalledPlugins() {
+  PluginContext context;
+  context.resource_dir = defaultResourceDirectory();
+  context.log = [](LogLevel level, const std::string& message) {
+    if (level >= LogLevel::Warning) std::fprintf(stderr, "%s\n", message.c_str());
+  };
+  auto registry = std::make_unique<PluginRegistry>(context);
+  registry->loadDirectory(PluginRegistry::defaultPluginDirectory());
+  for (const auto& rejected : registry->rejected())
+    std::fprintf(stderr, "warning: plugin %s rejected: %s\n", rejected.path.c_str(), rejected.reason.c_str());
+  return registry;
 }
 
 std::string defaultResourceDirectory() {

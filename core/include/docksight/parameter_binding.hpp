@@ -246,6 +246,15 @@ class ParameterBinder final {
     return base;
   }
 
+  // apply() into `settings` in place: on success they hold the new values, on failure they are
+  // untouched and the message names `owner`.
+  Status update(const ParameterSet& values, Settings& settings, const std::string& owner) const {
+    auto next = apply(values, settings);
+    if (!next) return Status::error(owner + ": " + next.error());
+    settings = std::move(next).value();
+    return Status::ok();
+  }
+
   // Every parameter's value as `settings` holds it.
   ParameterSet valuesOf(const Settings& settings) const {
     ParameterSet values;

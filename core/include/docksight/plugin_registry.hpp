@@ -113,6 +113,10 @@ class PluginRegistry final {
   std::vector<RejectedPlugin> rejected_;
 };
 
+// The registry of the installed plugin directory, with the default resource directory; the
+// plugins' warnings and every rejected plugin are reported on stderr.
+std::unique_ptr<PluginRegistry> loadInstalledPlugins();
+
 // Where shared resources (models, default configuration) live: share/docksight beside the
 // install, else the source tree's resources/ for a build-tree run.
 std::string defaultResourceDirectory();

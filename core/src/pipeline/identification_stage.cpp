@@ -8,13 +8,9 @@ std::vector<LedIdentity> IdentificationStage::identify(const IdentificationInput
   if (input.candidates.empty()) return {};
   auto timer = log.time("identify");
   if (!identifier_) return byLayoutRule(input, log);
-  IdentifierInput plugin_input;
-  plugin_input.frame = input.frame;
-  plugin_input.detections = input.detections;
-  plugin_input.tracks = input.tracks;
+  IdentifierInput plugin_input = input.seen;
   plugin_input.uuv = &uuv_;
   plugin_input.camera = &camera_;
-  plugin_input.prior_pose = input.prior;
   auto identities = identifier_.instance->identify(plugin_input);
   if (!identities) {
     log.event("identifier " + identifier_.id + ": " + identities.error());
@@ -28,11 +24,11 @@ void IdentificationStage::reset() {
 }
 
 std::vector<LedIdentity> IdentificationStage::byLayoutRule(const IdentificationInput& input, StageLog& log) const {
-  const std::vector<Detection>& detections = *input.detections;
+  const std::vector<Detection>& detections = *input.seen.detections;
   std::vector<Detection> chosen;
   chosen.reserve(input.candidates.size());
   for (std::size_t index : input.candidates) chosen.push_back(detections[index]);
-  auto assigned = assignLedsByLayout(chosen, uuv_, camera_, {}, input.prior);
+  auto assigned = assignLedsByLayout(chosen, uuv_, camera_, {}, input.seen.prior_pose);
   if (!assigned) {
     log.event("LED assignment: " + assigned.error());
     return {};

@@ -7,6 +7,7 @@
 
 #include "docksight/camera_model.hpp"
 #include "docksight/frame_result.hpp"
+#include "docksight/interfaces/led_identifier.hpp"
 #include "docksight/pipeline/pipeline.hpp"
 #include "docksight/uuv_model.hpp"
 #include "stage_log.hpp"
@@ -14,11 +15,10 @@
 namespace docksight::core {
 
 struct IdentificationInput final {
-  const Frame* frame = nullptr;
-  const std::vector<Detection>* detections = nullptr;  // the frame's fused detections
-  const std::vector<Track>* tracks = nullptr;          // confirmed tracks seen this frame
-  std::vector<std::size_t> candidates;                 // detections that may be LEDs
-  std::optional<Pose> prior;                           // previous pose; none for a single frame
+  // What an identifier plugin sees (the stage adds the models); prior_pose: the previous pose,
+  // none for a single frame.
+  IdentifierInput seen;
+  std::vector<std::size_t> candidates;  // detections that may be LEDs
   // With one or two candidates no layout can be fitted; while tracking a closing UUV the
   // largest is taken for the model's homing LED, worth its direction alone. A lone blob in a
   // single frame may be anything.

@@ -59,11 +59,8 @@ Status Pipeline::buildOwnerTable() {
     return owners_->add(std::string(owner), std::move(schema), std::move(apply));
   };
   if (auto s = add_core(kFusionOwner, fusionParameterBinder().schema(),
-                        [this](const ParameterSet& values) -> Status {
-                          auto fusion = fusionParameterBinder().apply(values, *fusion_);
-                          if (!fusion) return Status::error("fusion: " + fusion.error());
-                          *fusion_ = fusion.value();
-                          return Status::ok();
+                        [this](const ParameterSet& values) {
+                          return fusionParameterBinder().update(values, *fusion_, std::string(kFusionOwner));
                         });
       !s)
     return s;
@@ -289,11 +286,11 @@ void Pipeline::runStages(const FramePtr& frame, FrameResult& result) {
     track(*frame, result, log);
   }
   IdentificationInput identification;
-  identification.frame = frame.get();
-  identification.detections = &result.detections;
-  identification.tracks = &result.tracks;
+  identification.seen.frame = frame.get();
+  identification.seen.detections = &result.detections;
+  identification.seen.tracks = &result.tracks;
+  identification.seen.prior_pose = priorPose();
   identification.candidates = identificationCandidates(result);
-  identification.prior = priorPose();
   identification.guess_homing_led = !single_frame;
   result.identities = identification_->identify(identification, log);
   result.measurement = solving_->solve(result.detections, result.identities, priorPose(), log);

@@ -34,10 +34,7 @@ const core::ParameterBinder<ThresholdParameters>& thresholdParameterBinder() {
 ThresholdDetector::ThresholdDetector() : parameters_(thresholdParameterBinder().defaults()) {}
 
 Status ThresholdDetector::setParameters(const core::ParameterSet& parameters) {
-  auto next = thresholdParameterBinder().apply(parameters, parameters_);
-  if (!next) return Status::error(std::string(kPluginId) + " detector: " + next.error());
-  parameters_ = next.value();
-  return Status::ok();
+  return thresholdParameterBinder().update(parameters, parameters_, std::string(kPluginId) + " detector");
 }
 
 Result<std::vector<core::Detection>> ThresholdDetector::detect(const core::DetectorInput& input) {

@@ -15,10 +15,7 @@ const core::ParameterBinder<HomingOptions>& homingParameterBinder() {
 HomingSolver::HomingSolver() : options_(homingParameterBinder().defaults()) {}
 
 core::Status HomingSolver::setParameters(const core::ParameterSet& parameters) {
-  auto next = homingParameterBinder().apply(parameters, options_);
-  if (!next) return core::Status::error(std::string(kPluginId) + ": " + next.error());
-  options_ = next.value();
-  return core::Status::ok();
+  return homingParameterBinder().update(parameters, options_, kPluginId);
 }
 
 core::Result<core::PoseSolution> HomingSolver::solve(const core::SolverInput& input) {

@@ -115,10 +115,7 @@ const core::ParameterBinder<OpenCvPnpOptions>& openCvPnpParameterBinder() {
 OpenCvPnpSolver::OpenCvPnpSolver() : options_(openCvPnpParameterBinder().defaults()) {}
 
 core::Status OpenCvPnpSolver::setParameters(const core::ParameterSet& parameters) {
-  auto next = openCvPnpParameterBinder().apply(parameters, options_);
-  if (!next) return core::Status::error(std::string(kPluginId) + ": " + next.error());
-  options_ = next.value();
-  return core::Status::ok();
+  return openCvPnpParameterBinder().update(parameters, options_, kPluginId);
 }
 
 core::Result<core::PoseSolution> OpenCvPnpSolver::solve(const core::SolverInput& input) {

@@ -27,10 +27,7 @@ WattLsqPoseSolver::WattLsqPoseSolver() : options_(wattLsqParameterBinder().defau
 }
 
 core::Status WattLsqPoseSolver::setParameters(const core::ParameterSet& parameters) {
-  auto next = wattLsqParameterBinder().apply(parameters, options_);
-  if (!next) return core::Status::error(std::string(kPluginId) + ": " + next.error());
-  options_ = next.value();
-  return core::Status::ok();
+  return wattLsqParameterBinder().update(parameters, options_, kPluginId);
 }
 
 core::Result<core::PoseSolution> WattLsqPoseSolver::solve(const core::SolverInput& input) {

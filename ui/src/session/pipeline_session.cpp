@@ -1,21 +1,8 @@
 #include "docksight/ui/session/pipeline_session.hpp"
 
-#include <cstdio>
-
 namespace docksight::ui {
 
-std::shared_ptr<core::PluginRegistry> makeDefaultRegistry() {
-  core::PluginContext context;
-  context.resource_dir = core::defaultResourceDirectory();
-  context.log = [](core::LogLevel level, const std::string& message) {
-    if (level >= core::LogLevel::Warning) std::fprintf(stderr, "%s\n", message.c_str());
-  };
-  auto registry = std::make_shared<core::PluginRegistry>(context);
-  registry->loadDirectory(core::PluginRegistry::defaultPluginDirectory());
-  for (const auto& rejected : registry->rejected())
-    std::fprintf(stderr, "warning: plugin %s rejected: %s\n", rejected.path.c_str(), rejected.reason.c_str());
-  return registry;
-}
+std::shared_ptr<core::PluginRegistry> makeDefaultRegistry() { return core::loadInstalledPlugins(); }
 
 PipelineSession::PipelineSession(std::shared_ptr<core::PluginRegistry> registry,
                                  std::unique_ptr<core::Pipeline> pipeline, core::Configuration configuration)
