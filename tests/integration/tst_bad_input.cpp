@@ -213,7 +213,7 @@ void TestBadInput::aFailedRunLeavesTheOldResults() {
   const Run bad = runCli({"process", "--input", seq, "--out", results, "--detections-out", detections});
   QVERIFY(bad.exited);
   QCOMPARE(bad.exit_code, 1);
-  QVERIFY2(bad.err.contains("not a readable image"), bad.err.constData());
+  QVERIFY2(bad.err.contains("not a PNG image"), bad.err.constData());
   QCOMPARE(sha1(results), before);
   QCOMPARE(sha1(detections), detections_before);
   QCOMPARE(QDir(work_.path()).entryList({"*partial*"}, QDir::Files | QDir::Hidden).size(), 0);

@@ -1,5 +1,6 @@
 #include "docksight/io/sequence.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -182,7 +183,26 @@ Result<std::vector<SequenceFrameInfo>> framesFromCsv(const CsvTable& table, cons
   return frames;
 }
 
-Result<cv::Mat> decodeFrameImage(std::span<const std::uint8_t> encoded, const std::string& context) {
+Result<cv::Mat> decodeFrameImage(std::span<const std::uint8_t> encoded, const std::string& context,
+                                 std::optional<cv::Size> expected_size) {
+  // The PNG signature, then the IHDR chunk: length, "IHDR", width and height (big-endian).
+  static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (encoded.size() < 33 || !std::equal(std::begin(kSignature), std::end(kSignature), encoded.begin()) ||
+      !std::equal(encoded.begin() + 12, encoded.begin() + 16, "IHDR"))
+    return Status::error(context + ": not a PNG image");
+  const auto big_endian = [&encoded](std::size_t at) {
+    return (std::uint32_t{encoded[at]} << 24) | (std::uint32_t{encoded[at + 1]} << 16) |
+           (std::uint32_t{encoded[at + 2]} << 8) | std::uint32_t{encoded[at + 3]};
+  };
+  const std::uint32_t width = big_endian(16);
+  const std::uint32_t height = big_endian(20);
+  if (static_cast<double>(width) * static_cast<double>(height) > kMaxImagePixels || width == 0 || height == 0)
+    return Status::error(context + ": the PNG claims " + std::to_string(width) + "x" + std::to_string(height) +
+                         " pixels, more than DockSight handles");
+  if (expected_size && (static_cast<int>(width) != expected_size->width || static_cast<int>(height) != expected_size->height))
+    return Status::error(context + ": image is " + std::to_string(width) + "x" + std::to_string(height) +
+                         ", camera.json says " + std::to_string(expected_size->width) + "x" +
+                         std::to_string(expected_size->height));
   cv::Mat image;
   try {
     const cv::Mat bytes(1, static_cast<int>(encoded.size()), CV_8UC1, const_cast<std::uint8_t*>(encoded.data()));
@@ -243,13 +263,9 @@ Result<FramePtr> SequenceReader::read(std::size_t index) const {
   if (!file) return Status::error(path + ": missing or not readable");
   const std::vector<std::uint8_t> encoded((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   if (file.bad()) return Status::error(path + ": cannot read");
-  auto decoded = decodeFrameImage(encoded, path);
+  auto decoded = decodeFrameImage(encoded, path, cv::Size(camera_.width_px, camera_.height_px));
   if (!decoded) return decoded.status();
   const cv::Mat image = std::move(decoded).value();
-  if (image.cols != camera_.width_px || image.rows != camera_.height_px)
-    return Status::error(path + ": image is " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
-                         ", camera.json says " + std::to_string(camera_.width_px) + "x" +
-                         std::to_string(camera_.height_px));
   const auto format = pixelFormatOf(image);
   if (!format || *format != camera_.pixel_format)
     return Status::error(path + ": the image is " + (format ? toString(*format) : std::string("of another type")) +

@@ -87,8 +87,9 @@ Result<std::vector<std::pair<std::uint64_t, GroundTruth>>> truthFromCsv(const Cs
                              "': not a finite number: '" + fields[c] + "'");
       numbers.push_back(*number);
     }
-    if (numbers[0] < 0 || std::floor(numbers[0]) != numbers[0])
-      return Status::error(path + ": row " + std::to_string(r + 1) + ": 'frame' must be a whole number >= 0");
+    if (numbers[0] < 0 || std::floor(numbers[0]) != numbers[0] || numbers[0] > kMaxFrameNumber)
+      return Status::error(path + ": row " + std::to_string(r + 1) + ": 'frame' must be a whole number from 0 to " +
+                           shortNumber(kMaxFrameNumber));
     GroundTruth truth;
     truth.pose.position_m = {numbers[1], numbers[2], numbers[3]};
     truth.pose.roll_rad = degToRad(numbers[4]);

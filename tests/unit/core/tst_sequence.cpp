@@ -4,6 +4,7 @@
 
 #include <QTemporaryDir>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "docksight/io/model_files.hpp"
 #include "docksight/io/sequence.hpp"
@@ -58,6 +59,7 @@ class TestSequence final : public QObject {
   void refusesToOverwrite();
   void damagedDirectories_data();
   void damagedDirectories();
+  void pngHeaderIsCheckedFirst();
   void readPastEndIsEndOfStream();
 };
 
@@ -154,6 +156,13 @@ void TestSequence::damagedDirectories_data() {
   QTest::newRow("truth row missing") << "truth.csv=frame,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg,nose_visible,nose_u_px,nose_v_px,tail_visible,tail_u_px,tail_v_px\n"
                                      << "no row for frame 0";
   QTest::newRow("ragged row") << "frames.csv=frame,timestamp_s,exposure_us,gain_db\n0,0,1\n" << "has 3 fields";
+  // Found by fuzzing: frame numbers past 2^64 once reached an undefined cast.
+  QTest::newRow("frame number 1e20") << "frames.csv=frame,timestamp_s,exposure_us,gain_db\n1e20,0,0,0\n"
+                                     << "'frame' must be a whole number from 0 to";
+  QTest::newRow("truth frame number 1e20")
+      << "truth.csv=frame,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg,nose_visible,nose_u_px,nose_v_px,tail_visible,tail_u_px,tail_v_px\n"
+         "1e20,5,0,0,0,0,170,1,30,20,0,10,5\n"
+      << "'frame' must be a whole number from 0 to";
 }
 
 void TestSequence::damagedDirectories() {
@@ -178,6 +187,33 @@ void TestSequence::damagedDirectories() {
   const auto reader = SequenceReader::open(path);
   QVERIFY(!reader);
   QVERIFY2(QString::fromStdString(reader.error()).contains(expected), reader.error().c_str());
+}
+
+// The PNG header is read before any pixel: a header claiming a huge image (found by fuzzing:
+// 45 bytes asking for 3 GiB) or another size than the camera's is refused as it stands.
+void TestSequence::pngHeaderIsCheckedFirst() {
+  const auto header = [](std::uint32_t width, std::uint32_t height) {
+    std::vector<std::uint8_t> bytes{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+    for (std::uint32_t v : {width, height})
+      for (int shift : {24, 16, 8, 0}) bytes.push_back(static_cast<std::uint8_t>(v >> shift));
+    for (std::uint8_t b : {8, 2, 0, 0, 0, 0, 0, 0, 0}) bytes.push_back(b);  // depth, colour type, ..., CRC
+    return bytes;
+  };
+  const auto huge = decodeFrameImage(header(32768, 32768), "huge.png");
+  QVERIFY(!huge);
+  QVERIFY2(QString::fromStdString(huge.error()).contains("more than DockSight handles"), huge.error().c_str());
+  const auto other_size = decodeFrameImage(header(640, 480), "other.png", cv::Size(60, 40));
+  QVERIFY(!other_size);
+  QVERIFY2(QString::fromStdString(other_size.error()).contains("image is 640x480, camera.json says 60x40"),
+           other_size.error().c_str());
+  const std::vector<std::uint8_t> text{'n', 'o', 't', ' ', 'a', ' ', 'P', 'N', 'G'};
+  QVERIFY(!decodeFrameImage(text, "text.png"));
+  std::vector<std::uint8_t> encoded;
+  QVERIFY(cv::imencode(".png", cv::Mat(40, 60, CV_16UC1, cv::Scalar(1234)), encoded));
+  const auto decoded = decodeFrameImage(encoded, "good.png", cv::Size(60, 40));
+  QVERIFY2(decoded, decoded.isOk() ? "" : decoded.error().c_str());
+  QCOMPARE(decoded->type(), CV_16UC1);
+  QCOMPARE(decoded->at<std::uint16_t>(3, 4), std::uint16_t{1234});
 }
 
 void TestSequence::readPastEndIsEndOfStream() {

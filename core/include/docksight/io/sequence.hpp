@@ -4,6 +4,7 @@
 // truth.csv. Written by the simulator
 // and the CLI, read by the sequence source and `docksight-cli process/eval`.
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -70,8 +71,11 @@ bool isSequenceFile(const std::string& directory, const std::string& path);
 // numbers increase, timestamps do not go back, and every value is within the limits above.
 Result<std::vector<SequenceFrameInfo>> framesFromCsv(const CsvTable& table, const std::string& context);
 
-// A frame's image from its encoded file contents (PNG, 8- or 16-bit, mono or BGR).
-Result<cv::Mat> decodeFrameImage(std::span<const std::uint8_t> encoded, const std::string& context);
+// A frame's image from its encoded file contents (PNG, 8- or 16-bit, mono or BGR). The PNG's
+// header is read first: an image larger than a camera model may be (kMaxImagePixels), or of
+// another size than `expected_size` when given, is refused before any pixel is allocated.
+Result<cv::Mat> decodeFrameImage(std::span<const std::uint8_t> encoded, const std::string& context,
+                                 std::optional<cv::Size> expected_size = std::nullopt);
 
 class SequenceReader final {
  public:
