@@ -32,6 +32,13 @@ struct DetectionScore {
   std::size_t identified = 0;
   std::size_t identified_right = 0;
   std::size_t frames = 0;
+  // Frames by how their identification went: every identity right, some wrong yet the pose
+  // reported valid (what a controller must never get), flagged ambiguous, none at all.
+  std::size_t frames_all_right = 0;
+  std::size_t frames_wrong_valid = 0;
+  std::size_t frames_wrong_invalid = 0;
+  std::size_t frames_ambiguous = 0;
+  std::size_t frames_unidentified = 0;
 
   void add(const core::FrameResult& result, double radius_px) {
     if (!result.frame || !result.frame->truth) return;
@@ -62,11 +69,21 @@ struct DetectionScore {
       for (const auto& led : truth.leds) near_any = near_any || (led.visible && near(result.detections[i], led));
       false_reported += !near_any;
     }
+    std::size_t right_here = 0;
+    bool ambiguous = result.measurement && result.measurement->ambiguous;
     for (const auto& identity : result.identities) {
+      ambiguous = ambiguous || identity.ambiguous;
       if (identity.led_index >= truth.leds.size() || identity.detection_index >= result.detections.size()) continue;
       ++identified;
-      identified_right += near(result.detections[identity.detection_index], truth.leds[identity.led_index]);
+      const bool right = near(result.detections[identity.detection_index], truth.leds[identity.led_index]);
+      identified_right += right;
+      right_here += right;
     }
+    if (result.identities.empty()) ++frames_unidentified;
+    else if (ambiguous) ++frames_ambiguous;
+    else if (right_here == result.identities.size()) ++frames_all_right;
+    else if (result.measurement && result.measurement->valid) ++frames_wrong_valid;
+    else ++frames_wrong_invalid;
   }
 
   static double ratio(std::size_t a, std::size_t b) { return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0; }
@@ -77,7 +94,12 @@ struct DetectionScore {
                        {"recall_any_detection", ratio(found_any, visible_leds)},
                        {"recall_reported", ratio(found_reported, visible_leds)},
                        {"false_reported_per_frame", frames ? static_cast<double>(false_reported) / frames : 0.0},
-                       {"identification_accuracy", ratio(identified_right, identified)}};
+                       {"identification_accuracy", ratio(identified_right, identified)},
+                       {"frames_all_identities_right", ratio(frames_all_right, frames)},
+                       {"frames_wrong_identity_valid_pose", ratio(frames_wrong_valid, frames)},
+                       {"frames_wrong_identity_invalid_pose", ratio(frames_wrong_invalid, frames)},
+                       {"frames_ambiguous", ratio(frames_ambiguous, frames)},
+                       {"frames_unidentified", ratio(frames_unidentified, frames)}};
   }
 };
 
@@ -212,6 +234,13 @@ int runEvalCommand(const QStringList& arguments) {
               detection_json.value("recall_any_detection").toDouble(), detection_json.value("recall_reported").toDouble(),
               detection_json.value("false_reported_per_frame").toDouble(),
               detection_json.value("identification_accuracy").toDouble());
+  std::printf("Identification by frame: all right %.4f, a wrong identity with a valid pose %.4f, with no valid pose "
+              "%.4f, ambiguous %.4f, unidentified %.4f\n",
+              detection_json.value("frames_all_identities_right").toDouble(),
+              detection_json.value("frames_wrong_identity_valid_pose").toDouble(),
+              detection_json.value("frames_wrong_identity_invalid_pose").toDouble(),
+              detection_json.value("frames_ambiguous").toDouble(),
+              detection_json.value("frames_unidentified").toDouble());
   std::printf("Speed: %.1f frames per second (whole pipeline including PNG decoding, one thread)\n", fps);
 
   if (parser.isSet("json")) {

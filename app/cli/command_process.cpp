@@ -109,7 +109,7 @@ int runProcessCommand(const QStringList& arguments) {
   }
 
   Outputs outputs;
-  auto results = core::ResultsCsvWriter::create(parser.value("out").toStdString());
+  auto results = core::ResultsCsvWriter::create(parser.value("out").toStdString(), pipeline.uuv());
   if (!results) {
     std::fprintf(stderr, "process: %s\n", results.error().c_str());
     return 1;

@@ -1,1 +1,2 @@
-# One folder per identifiers plugin.
+# One folder per identifier plugin.
+add_subdirectory(geometry)

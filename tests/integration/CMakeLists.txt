@@ -1,12 +1,12 @@
 # Integration tests: the CLI and whole pipelines, run as a user runs them.
 docksight_add_qtest(tst_cli SOURCES tst_cli.cpp)
 add_dependencies(tst_cli docksight-cli docksight_fixture_plugins docksight_detector_threshold
-  docksight_detector_gradient docksight_solver_watt_lsq docksight_source_simulator docksight_source_sequence)
+  docksight_detector_gradient docksight_identifier_geometry docksight_solver_watt_lsq docksight_source_simulator docksight_source_sequence)
 
 # Damaged inputs, outputs that are inputs, a full disk, signals: clear errors, no data lost.
 docksight_add_qtest(tst_bad_input SOURCES tst_bad_input.cpp)
 add_dependencies(tst_bad_input docksight-cli docksight_detector_threshold docksight_detector_gradient
-  docksight_solver_watt_lsq docksight_source_simulator docksight_source_sequence)
+  docksight_identifier_geometry docksight_solver_watt_lsq docksight_source_simulator docksight_source_sequence)
 
 # The sequence source plugin's pacing.
 docksight_add_qtest(tst_sequence_source SOURCES tst_sequence_source.cpp)
@@ -25,7 +25,8 @@ endif()
 
 # The pipeline in closed loop with the simulator (tracker states, exposure control).
 docksight_add_qtest(tst_closed_loop SOURCES tst_closed_loop.cpp LIBRARIES docksight_test_sources TIMEOUT 600)
-add_dependencies(tst_closed_loop docksight_detector_threshold docksight_detector_gradient docksight_solver_watt_lsq)
+add_dependencies(tst_closed_loop docksight_detector_threshold docksight_detector_gradient docksight_identifier_geometry
+  docksight_solver_watt_lsq)
 
 # PipelineRunner's threads, signals and event history.
 docksight_add_qtest(tst_pipeline_runner SOURCES tst_pipeline_runner.cpp LIBRARIES docksight_test_sources TIMEOUT 300)

@@ -48,6 +48,10 @@ Run runClosedLoop(const RunOptions& options) {
     if (!detector) qFatal("closed-loop fixture: %s", detector.error().c_str());
     components.detectors.push_back({id, std::move(detector).value(), registry.find(PluginKind::Detector, id)->schema});
   }
+  auto identifier = registry.createIdentifier("geometry");
+  if (!identifier) qFatal("closed-loop fixture: %s", identifier.error().c_str());
+  components.identifier = {"geometry", std::move(identifier).value(),
+                           registry.find(PluginKind::Identifier, "geometry")->schema};
   auto solver = registry.createSolver("watt-lsq");
   if (!solver) qFatal("closed-loop fixture: %s", solver.error().c_str());
   components.solver = {"watt-lsq", std::move(solver).value(), registry.find(PluginKind::Solver, "watt-lsq")->schema};

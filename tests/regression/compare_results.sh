@@ -27,10 +27,13 @@ cli() {  # cli BUILD_DIR args...: the build's own core library, not whichever it
   LD_LIBRARY_PATH="$dir/lib" "$dir/bin/docksight-cli" "$@"
 }
 
-# The results CSV without latency_us, which measures the machine rather than the pipeline.
+# The results CSV without latency_us, which measures the machine rather than the pipeline, and
+# cut to the first $columns columns (a newer build may append columns; those are not compared).
+columns=0
 strip_latency() {
-  awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "latency_us") skip = i }
-           { line = ""; for (i = 1; i <= NF; ++i) if (i != skip) line = line (line == "" ? "" : ",") $i; print line }' "$1"
+  awk -F, -v keep="$columns" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "latency_us") skip = i }
+           { n = (keep > 0 && keep < NF) ? keep : NF; line = "";
+             for (i = 1; i <= n; ++i) if (i != skip) line = line (line == "" ? "" : ",") $i; print line }' "$1"
 }
 
 failures=0
@@ -40,8 +43,13 @@ compare_csv() {  # compare_csv NAME FILE_BEFORE FILE_AFTER
     failures=$((failures + 1))
     return
   fi
+  # Compare the columns both builds write: the older build's header is the shorter.
+  local before_columns after_columns
+  before_columns=$(head -n 1 "$2" | awk -F, '{print NF}')
+  after_columns=$(head -n 1 "$3" | awk -F, '{print NF}')
+  columns=$((before_columns < after_columns ? before_columns : after_columns))
   if diff -q <(strip_latency "$2") <(strip_latency "$3") >/dev/null; then
-    echo "same     $1 ($(($(wc -l <"$2") - 1)) rows)"
+    echo "same     $1 ($(($(wc -l <"$2") - 1)) rows, $columns columns)"
   else
     echo "DIFFERS  $1"
     diff <(strip_latency "$2") <(strip_latency "$3") | head -n 6

@@ -5,7 +5,7 @@
 // {
 //   "source": "simulator",
 //   "detectors": ["threshold", "gradient"],
-//   "identifier": "",                 (empty: the pipeline's built-in layout rule)
+//   "identifier": "geometry",         (empty: none, so nothing is identified)
 //   "solver": "watt-lsq",
 //   "filter": "none",
 //   "camera": "camera.json",          (optional, relative to the file)
@@ -44,7 +44,7 @@ enum class ConfigurationLayer { Defaults = 1, User };
 struct Configuration final {
   std::string source;
   std::vector<std::string> detectors;
-  std::string identifier;           // empty: the pipeline's built-in rule
+  std::string identifier;           // empty: none (nothing is identified, no pose)
   std::string solver;
   std::string filter;               // empty or "none": no filter
   std::string camera_path;          // absolute after loading; empty: the source's model

@@ -20,6 +20,8 @@ struct LedIdentity final {
   std::size_t detection_index = 0;  // into FrameResult::detections
   std::size_t led_index = 0;        // into UuvModel::leds
   double confidence = 0.0;          // 0..1
+  std::string method{};             // how it was decided, e.g. "layout", "homing guess"
+  bool ambiguous = false;           // another assignment fits about as well
 };
 
 struct StageTiming final {

@@ -8,21 +8,52 @@
 
 namespace docksight::core {
 
-std::vector<std::string> ResultsCsvWriter::columns() {
-  return {"frame", "timestamp_s", "state", "n_leds", "x_m", "y_m", "z_m", "range_m", "bearing_deg", "elevation_deg",
-          "roll_deg", "pitch_deg", "yaw_deg", "exposure_us",
-          // Appended columns.
-          "blob_area_px", "exposure_cmd_us", "gain_db", "n_detections", "n_tracks", "pose_valid", "homing_only",
-          "ambiguous", "solver_iterations", "restricted_step", "reprojection_rms_px", "range_sd_m", "latency_us"};
+std::vector<std::string> ResultsCsvWriter::columns(const UuvModel& uuv) {
+  std::vector<std::string> names{
+      "frame", "timestamp_s", "state", "n_leds", "x_m", "y_m", "z_m", "range_m", "bearing_deg", "elevation_deg",
+      "roll_deg", "pitch_deg", "yaw_deg", "exposure_us",
+      // Appended columns.
+      "blob_area_px", "exposure_cmd_us", "gain_db", "n_detections", "n_tracks", "pose_valid", "homing_only",
+      "ambiguous", "solver_iterations", "restricted_step", "reprojection_rms_px", "range_sd_m", "latency_us",
+      // Identification: how, how sure, whether another assignment fits as well; then where
+      // each model LED was identified.
+      "id_method", "id_confidence", "id_ambiguous"};
+  for (const auto& led : uuv.leds) {
+    names.push_back(led.id + "_u_px");
+    names.push_back(led.id + "_v_px");
+  }
+  return names;
 }
 
-Result<std::unique_ptr<ResultsCsvWriter>> ResultsCsvWriter::create(const std::string& path) {
-  auto csv = CsvWriter::create(path, columns());
+Result<std::unique_ptr<ResultsCsvWriter>> ResultsCsvWriter::create(const std::string& path, const UuvModel& uuv) {
+  auto csv = CsvWriter::create(path, columns(uuv));
   if (!csv) return csv.status();
   std::unique_ptr<ResultsCsvWriter> writer(new ResultsCsvWriter());
   writer->csv_ = std::move(csv).value();
+  writer->led_count_ = uuv.leds.size();
   return writer;
 }
+
+namespace {
+
+// The frame's identification in three fields: the methods used (joined with '+', in order of
+// first use), the least confidence, and whether any identity is ambiguous; empty, nan and 0
+// without identities.
+std::vector<std::string> identificationFields(const std::vector<LedIdentity>& identities) {
+  std::string methods;
+  double confidence = std::numeric_limits<double>::quiet_NaN();
+  bool ambiguous = false;
+  for (const auto& identity : identities) {
+    const std::string method = identity.method.empty() ? std::string("unnamed") : identity.method;
+    const std::string field = method.find_first_of(",\n\r") == std::string::npos ? method : std::string("invalid");
+    if (("+" + methods + "+").find("+" + field + "+") == std::string::npos) methods += (methods.empty() ? "" : "+") + field;
+    confidence = std::isnan(confidence) ? identity.confidence : std::min(confidence, identity.confidence);
+    ambiguous = ambiguous || identity.ambiguous;
+  }
+  return {methods, formatNumber(confidence, 3), ambiguous ? "1" : "0"};
+}
+
+}  // namespace
 
 Status ResultsCsvWriter::write(const FrameResult& result) {
   constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
@@ -75,6 +106,15 @@ Status ResultsCsvWriter::write(const FrameResult& result) {
       number(m ? m->reprojection_rms_px : kNan, 3),
       number(range_sd, 4),
       number(latency_us, 1)};
+  for (auto& field : identificationFields(result.identities)) row.push_back(std::move(field));
+  std::vector<std::string> led_pixels(2 * led_count_, "nan");
+  for (const auto& identity : result.identities) {
+    if (identity.led_index >= led_count_ || identity.detection_index >= result.detections.size()) continue;
+    const Detection& detection = result.detections[identity.detection_index];
+    led_pixels[2 * identity.led_index] = number(detection.centroid_px.x, 3);
+    led_pixels[2 * identity.led_index + 1] = number(detection.centroid_px.y, 3);
+  }
+  for (auto& field : led_pixels) row.push_back(std::move(field));
   return csv_->writeRow(row);
 }
 

@@ -1,54 +1,38 @@
 #include "identification_stage.hpp"
 
-#include "docksight/pose/led_assignment.hpp"
-
 namespace docksight::core {
 
-std::vector<LedIdentity> IdentificationStage::identify(const IdentificationInput& input, StageLog& log) {
-  if (input.candidates.empty()) return {};
+std::vector<LedIdentity> IdentificationStage::identify(IdentifierInput input, StageLog& log) {
+  if (!identifier_) return {};
   auto timer = log.time("identify");
-  if (!identifier_) return byLayoutRule(input, log);
-  IdentifierInput plugin_input = input.seen;
-  plugin_input.uuv = &uuv_;
-  plugin_input.camera = &camera_;
-  auto identities = identifier_.instance->identify(plugin_input);
+  input.uuv = &uuv_;
+  input.camera = &camera_;
+  auto identities = identifier_.instance->identify(input);
   if (!identities) {
     log.event("identifier " + identifier_.id + ": " + identities.error());
     return {};
   }
-  return identities.value();
+  // What a plugin returns is checked before the solver trusts it: each detection and each LED
+  // named once, every index in range.
+  std::vector<LedIdentity> checked;
+  std::vector<bool> detection_named(input.detections->size(), false);
+  std::vector<bool> led_named(uuv_.leds.size(), false);
+  for (const auto& identity : identities.value()) {
+    if (identity.detection_index >= detection_named.size() || identity.led_index >= led_named.size() ||
+        detection_named[identity.detection_index] || led_named[identity.led_index]) {
+      log.event("identifier " + identifier_.id + ": an identity names a detection or LED that does not exist or "
+                "is named twice; dropped");
+      continue;
+    }
+    detection_named[identity.detection_index] = true;
+    led_named[identity.led_index] = true;
+    checked.push_back(identity);
+  }
+  return checked;
 }
 
 void IdentificationStage::reset() {
   if (identifier_) identifier_.instance->reset();
-}
-
-std::vector<LedIdentity> IdentificationStage::byLayoutRule(const IdentificationInput& input, StageLog& log) const {
-  const std::vector<Detection>& detections = *input.seen.detections;
-  std::vector<Detection> chosen;
-  chosen.reserve(input.candidates.size());
-  for (std::size_t index : input.candidates) chosen.push_back(detections[index]);
-  auto assigned = assignLedsByLayout(chosen, uuv_, camera_, {}, input.seen.prior_pose);
-  if (!assigned) {
-    log.event("LED assignment: " + assigned.error());
-    return {};
-  }
-  std::vector<LedIdentity> identities;
-  for (const auto& c : assigned.value()) {
-    for (std::size_t i = 0; i < chosen.size(); ++i) {
-      if (chosen[i].centroid_px.x == c.pixel.x() && chosen[i].centroid_px.y == c.pixel.y()) {
-        identities.push_back({input.candidates[i], c.led_index, 1.0});
-        break;
-      }
-    }
-  }
-  if (identities.empty() && input.guess_homing_led && chosen.size() < 3) {
-    std::size_t largest = 0;
-    for (std::size_t i = 1; i < chosen.size(); ++i)
-      if (chosen[i].area_px > chosen[largest].area_px) largest = i;
-    identities.push_back({input.candidates[largest], uuv_.homingLedIndex(), 0.5});
-  }
-  return identities;
 }
 
 }  // namespace docksight::core

@@ -285,14 +285,14 @@ void Pipeline::runStages(const FramePtr& frame, FrameResult& result) {
   } else {
     track(*frame, result, log);
   }
-  IdentificationInput identification;
-  identification.seen.frame = frame.get();
-  identification.seen.detections = &result.detections;
-  identification.seen.tracks = &result.tracks;
-  identification.seen.prior_pose = priorPose();
+  IdentifierInput identification;
+  identification.frame = frame.get();
+  identification.detections = &result.detections;
   identification.candidates = identificationCandidates(result);
-  identification.guess_homing_led = !single_frame;
-  result.identities = identification_->identify(identification, log);
+  identification.tracks = &result.tracks;
+  identification.prior_pose = priorPose();
+  identification.sequence = !single_frame;
+  result.identities = identification_->identify(std::move(identification), log);
   result.measurement = solving_->solve(result.detections, result.identities, priorPose(), log);
   if (!single_frame) {
     result.estimate = filtering_->filter(frame->timestamp_ns, result.measurement, log);

@@ -10,7 +10,6 @@ target_sources(docksight_core PRIVATE
   homing.cpp
   solution_checks.cpp
   watt_lsq_pose.cpp
-  led_assignment.cpp
   led_visibility.cpp
   pose_error_statistics.cpp
 )

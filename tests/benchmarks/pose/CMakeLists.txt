@@ -3,4 +3,4 @@ docksight_add_benchmark(bench_solvers SOURCES bench_solvers.cpp LIBRARIES opencv
 if(TARGET bench_solvers)
   add_dependencies(bench_solvers docksight_solver_watt_lsq)  # the full solve runs the plugin
 endif()
-docksight_add_benchmark(bench_identification SOURCES bench_identification.cpp)
+docksight_add_benchmark(bench_identification SOURCES bench_identification.cpp LIBRARIES docksight_geometry_identifier)

@@ -1,4 +1,4 @@
-// Milliseconds per LED identification (assignLedsByLayout) for 3, 5, 8 and 12 candidate
+// Milliseconds per LED identification (the geometry identifier's assignLedsByLayout) for 3, 5, 8 and 12 candidate
 // detections: the five model LEDs (all, or three for the three-candidate case) projected at
 // a few ranges, plus seeded random clutter points in the image, shuffled among the LEDs. The
 // counters say how many LEDs the rule assigned and how many of them were right, so runs of
@@ -13,7 +13,8 @@
 #include "docksight/camera_model.hpp"
 #include "docksight/detection.hpp"
 #include "docksight/io/model_files.hpp"
-#include "docksight/pose/led_assignment.hpp"
+#include "geometry_identifier.hpp"
+#include "layout_assignment.hpp"
 #include "docksight/units.hpp"
 
 using namespace docksight;
@@ -72,11 +73,12 @@ void identification(benchmark::State& state) {
   const auto candidates = static_cast<std::size_t>(state.range(0));
   const double range_m = static_cast<double>(state.range(1));
   const Scene s = makeScene(candidates, range_m);
-  core::LedAssignmentOptions options;
+  plugins::geometry::LedAssignmentOptions options =
+      plugins::geometry::geometryParameterBinder().defaults().assignment;
   options.max_candidates = candidates;
   std::size_t assigned = 0, correct = 0;
   for (auto _ : state) {
-    auto result = core::assignLedsByLayout(s.detections, s.uuv, s.camera, options);
+    auto result = plugins::geometry::assignLedsByLayout(s.detections, s.uuv, s.camera, options);
     if (!result) {
       state.SkipWithError(result.error().c_str());
       return;

@@ -117,12 +117,12 @@ void TestPluginRegistry::unknownIdsAreErrors() {
 void TestPluginRegistry::metadataChecks_data() {
   QTest::addColumn<QByteArray>("meta");
   QTest::addColumn<QString>("reason");
-  const QByteArray tail = R"(, "version": "1.0.0", "api_version": 1, "description": "d")";
+  const QByteArray tail = R"(, "version": "1.0.0", "api_version": 2, "description": "d")";
   QTest::newRow("good") << QByteArray(R"({"id": "ok", "kind": "solver")" + tail + "}") << "";
   QTest::newRow("bad id") << QByteArray(R"({"id": "Bad Id", "kind": "solver")" + tail + "}") << "'id'";
   QTest::newRow("bad kind") << QByteArray(R"({"id": "ok", "kind": "widget")" + tail + "}") << "'kind'";
-  QTest::newRow("bad version") << QByteArray(R"({"id": "ok", "kind": "solver", "version": "one", "api_version": 1, "description": "d"})") << "'version'";
-  QTest::newRow("no description") << QByteArray(R"({"id": "ok", "kind": "solver", "version": "1.0.0", "api_version": 1})") << "'description'";
+  QTest::newRow("bad version") << QByteArray(R"({"id": "ok", "kind": "solver", "version": "one", "api_version": 2, "description": "d"})") << "'version'";
+  QTest::newRow("no description") << QByteArray(R"({"id": "ok", "kind": "solver", "version": "1.0.0", "api_version": 2})") << "'description'";
   QTest::newRow("bad schema") << QByteArray(R"({"id": "ok", "kind": "solver", "parameters": [{"name": "x"}])" + tail + "}") << "'type'";
   QTest::newRow("unknown key") << QByteArray(R"({"id": "ok", "kind": "solver", "author": "x")" + tail + "}") << "unknown key 'author'";
 }
@@ -168,7 +168,7 @@ void TestPluginRegistry::hintChecks() {
   QFETCH(QByteArray, kind);
   QFETCH(QByteArray, hints);
   QFETCH(QString, reason);
-  const QByteArray meta = R"({"id": "ok", "kind": ")" + kind + R"(", "version": "1.0.0", "api_version": 1,
+  const QByteArray meta = R"({"id": "ok", "kind": ")" + kind + R"(", "version": "1.0.0", "api_version": 2,
       "description": "d", "hints": )" + hints + R"(, "parameters": [
       {"name": "path", "type": "string", "default": ""},
       {"name": "mode", "type": "choice", "default": "a", "choices": ["a", "b"]}]})";

@@ -32,6 +32,8 @@ struct Calls final {
   std::vector<ParameterSet> detector_parameters;  // every setParameters() the detector accepted
   int identify_calls = 0;
   int identify_with_prior = 0;
+  int identify_with_candidates = 0;
+  bool extra_identity = false;  // the identifier also returns two bad identities
   int identifier_resets = 0;
   int solve_calls = 0;
   int solve_with_prior = 0;
@@ -84,14 +86,19 @@ class RecordingIdentifier final : public LedIdentifier {
   Result<std::vector<LedIdentity>> identify(const IdentifierInput& input) override {
     ++calls_.identify_calls;
     if (input.prior_pose) ++calls_.identify_with_prior;
+    if (!input.candidates.empty()) ++calls_.identify_with_candidates;
     std::vector<LedIdentity> identities;
-    for (std::size_t d = 0; d < input.detections->size(); ++d) {
+    for (std::size_t d : input.candidates) {
       const cv::Point2d pixel = (*input.detections)[d].centroid_px;
       for (std::size_t l = 0; l < uuv_.leds.size(); ++l) {
         const auto expected = camera_.project(truePose().toCamera(uuv_.leds[l].position_m));
         if (expected && std::hypot(expected->x() - pixel.x, expected->y() - pixel.y) < 0.5)
-          identities.push_back({d, l, 1.0});
+          identities.push_back({d, l, 1.0, "fake", false});
       }
+    }
+    if (calls_.extra_identity && !identities.empty()) {
+      identities.push_back({identities.front().detection_index + 100, 1, 1.0, "fake", false});
+      identities.push_back({identities.back().detection_index, identities.front().led_index, 1.0, "fake", false});
     }
     return identities;
   }
@@ -245,7 +252,8 @@ class TestPipeline final : public QObject {
     for (int i = 0; i < 10; ++i) rig.step();
     QVERIFY(rig.calls.solve_calls >= 10);
     QCOMPARE(rig.calls.solve_with_prior, rig.calls.solve_calls - 1);  // all but the first, cold, solve
-    QCOMPARE(rig.calls.identify_with_prior, rig.calls.identify_calls - 1);
+    QCOMPARE(rig.calls.identify_calls, frames_before + 10);  // every frame, with candidates or not
+    QCOMPARE(rig.calls.identify_with_prior, rig.calls.identify_with_candidates - 1);
     QCOMPARE(rig.calls.filter_updates, frames_before + 10);
     QCOMPARE(rig.calls.identifier_resets, 0);
   }
@@ -350,18 +358,32 @@ class TestPipeline final : public QObject {
     QCOMPARE(rig.calls.solve_with_prior, with_prior);  // the first solve back is cold
   }
 
-  // Without an identifier plugin the interim layout rule names the LEDs.
-  void layoutRuleWithoutAnIdentifier() {
+  // Without an identifier nothing is identified and no pose is solved.
+  void nothingIdentifiedWithoutAnIdentifier() {
     Rig rig(configurationWith(), false);
     QVERIFY(rig.runToTracking());
     const FrameResult result = rig.step();
+    QCOMPARE(result.tracks.size(), rig.uuv.leds.size());
+    QVERIFY(result.identities.empty());
+    QVERIFY(!result.measurement);
+  }
+
+  // The identifier runs on every frame, with or without candidates; what it returns is
+  // checked: each detection and each LED named once, indices in range.
+  void identifierRunsEveryFrameAndIsChecked() {
+    Rig rig(configurationWith());
+    rig.visible = false;
+    rig.step();
+    QCOMPARE(rig.calls.identify_calls, 1);
+    QCOMPARE(rig.calls.identify_with_candidates, 0);
+    rig.visible = true;
+    rig.calls.extra_identity = true;  // the fake names LED 0 twice and a detection out of range
+    QVERIFY(rig.runToTracking());
+    const FrameResult result = rig.step();
     QCOMPARE(result.identities.size(), rig.uuv.leds.size());
-    for (const auto& identity : result.identities) {
-      const auto expected = rig.camera.project(truePose().toCamera(rig.uuv.leds[identity.led_index].position_m));
-      QVERIFY(expected);
-      const cv::Point2d pixel = result.detections[identity.detection_index].centroid_px;
-      QVERIFY(std::hypot(expected->x() - pixel.x, expected->y() - pixel.y) < 0.5);
-    }
+    bool dropped = false;
+    for (const auto& event : result.events) dropped = dropped || event.find("dropped") != std::string::npos;
+    QVERIFY(dropped);
   }
 
   // What a user writes must exist; what the shipped defaults name may be left out.

@@ -5,5 +5,6 @@ docksight_add_qtest(tst_pose_solvers SOURCES tst_pose_solvers.cpp pose_test_supp
 # The solver test loads the plugins from the build tree.
 add_dependencies(tst_pose_solvers docksight_solver_watt_lsq docksight_solver_opencv_pnp docksight_solver_homing)
 docksight_add_qtest(tst_p3p SOURCES tst_p3p.cpp pose_test_support.hpp LIBRARIES opencv_calib3d LABELS pose)
-docksight_add_qtest(tst_led_assignment SOURCES tst_led_assignment.cpp pose_test_support.hpp LABELS pose)
+docksight_add_qtest(tst_led_assignment SOURCES tst_led_assignment.cpp pose_test_support.hpp
+  LIBRARIES docksight_geometry_identifier LABELS pose)
 docksight_add_qtest(tst_pose_error_statistics SOURCES tst_pose_error_statistics.cpp pose_test_support.hpp LABELS pose)

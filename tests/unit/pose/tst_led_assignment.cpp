@@ -1,4 +1,4 @@
-// The interim identification rule: pose hypotheses checked against the whole layout.
+// The geometry identifier's rule: pose hypotheses checked against the whole layout.
 #include <QtTest>
 
 #include <algorithm>
@@ -6,14 +6,20 @@
 #include <limits>
 #include <random>
 
-#include "docksight/pose/led_assignment.hpp"
 #include "docksight/pose/led_visibility.hpp"
+#include "geometry_identifier.hpp"
+#include "layout_assignment.hpp"
 #include "pose_test_support.hpp"
 
 using namespace docksight;
 using docksight::test::makePose;
 
+namespace geometry = docksight::plugins::geometry;
+
 namespace {
+
+// The rule's options as the plugin's metadata declares them.
+geometry::LedAssignmentOptions defaultOptions() { return geometry::geometryParameterBinder().defaults().assignment; }
 
 // The five-LED layout with the hull of resources/models/iver2-5led.json (the nose LED sits on
 // the front cap, so the hull must end there).
@@ -65,6 +71,7 @@ class TestLedAssignment final : public QObject {
   void hullHidesFarFin_data();
   void hullHidesFarFin();
   void rejectsBadOptions();
+  void identifierNamesItsMethods();
   void fewerThanThreeDetectionsGiveNothing();
   void refusesUnsupportedModel();
 };
@@ -110,7 +117,7 @@ void TestLedAssignment::assignsVisibleLeds() {
     d.certainty = 1.0;
     detections.push_back(d);
   }
-  const auto assigned = core::assignLedsByLayout(detections, uuv, camera);
+  const auto assigned = geometry::assignLedsByLayout(detections, uuv, camera, defaultOptions());
   QVERIFY2(assigned.isOk(), assigned.error().c_str());
   QCOMPARE(assigned->size(), seen.size());
   for (const auto& a : assigned.value()) {
@@ -132,7 +139,7 @@ void TestLedAssignment::partialViewsGiveDistinctLeds() {
     d.centroid_px = {c.pixel.x(), c.pixel.y()};
     detections.push_back(d);
   }
-  const auto assigned = core::assignLedsByLayout(detections, uuv, camera);
+  const auto assigned = geometry::assignLedsByLayout(detections, uuv, camera, defaultOptions());
   QVERIFY(assigned.isOk());
   QCOMPARE(assigned->size(), std::size_t{4});
   std::vector<bool> used(uuv.leds.size(), false);
@@ -146,7 +153,7 @@ void TestLedAssignment::partialViewsGiveDistinctLeds() {
 void TestLedAssignment::fewerThanThreeDetectionsGiveNothing() {
   std::vector<core::Detection> detections(2);
   detections[1].centroid_px = {300.0, 200.0};
-  const auto assigned = core::assignLedsByLayout(detections, fiveLedUuv(), test::pinholeCamera());
+  const auto assigned = geometry::assignLedsByLayout(detections, fiveLedUuv(), test::pinholeCamera(), defaultOptions());
   QVERIFY(assigned.isOk());
   QVERIFY(assigned->empty());
 }
@@ -154,7 +161,7 @@ void TestLedAssignment::fewerThanThreeDetectionsGiveNothing() {
 void TestLedAssignment::refusesUnsupportedModel() {
   core::UuvModel two;
   two.leds.resize(2);
-  const auto assigned = core::assignLedsByLayout(std::vector<core::Detection>(3), two, test::pinholeCamera());
+  const auto assigned = geometry::assignLedsByLayout(std::vector<core::Detection>(3), two, test::pinholeCamera(), defaultOptions());
   QVERIFY(!assigned.isOk());
   QVERIFY(!assigned.error().empty());
 }
@@ -240,7 +247,7 @@ void TestLedAssignment::identifiesPartialViewsWithNoiseAndFalseDetection() {
       detections.insert(detections.begin() + 1, d);
     }
   }
-  const auto assigned = core::assignLedsByLayout(detections, uuv, camera);
+  const auto assigned = geometry::assignLedsByLayout(detections, uuv, camera, defaultOptions());
   QVERIFY2(assigned.isOk(), assigned.error().c_str());
   QCOMPARE(assigned->size(), seen.size());
   for (const auto& a : assigned.value()) {
@@ -281,12 +288,70 @@ void TestLedAssignment::hullHidesFarFin() {
 }
 
 void TestLedAssignment::rejectsBadOptions() {
-  core::LedAssignmentOptions options;
+  geometry::LedAssignmentOptions options = defaultOptions();
   options.gate_sigma = 0.0;
   const auto assigned =
-      core::assignLedsByLayout(std::vector<core::Detection>(4), fiveLedUuv(), test::pinholeCamera(), options);
+      geometry::assignLedsByLayout(std::vector<core::Detection>(4), fiveLedUuv(), test::pinholeCamera(), options);
   QVERIFY(!assigned.isOk());
   QVERIFY(assigned.error().find("gate") != std::string::npos);
+}
+
+// The geometry identifier around the rule: only the candidates are considered, each identity
+// says how it was decided, and the homing guess is made only for a sequence.
+void TestLedAssignment::identifierNamesItsMethods() {
+  const core::CameraModel camera = test::pinholeCamera();
+  const core::UuvModel uuv = fiveLedUuv();
+  const core::Pose truth = makePose(6.0, 2.0, 1.0, 0.0, 1.0, 182.0);
+  const auto projected = test::project(camera, uuv, truth, {0, 1, 2, 3, 4});
+  std::vector<core::Detection> detections;
+  core::Detection clutter;
+  clutter.centroid_px = {20.0, 30.0};
+  clutter.area_px = 400.0;
+  clutter.certainty = 1.0;
+  detections.push_back(clutter);  // not a candidate: must not be named
+  for (const auto& pixel : projected) {
+    core::Detection d;
+    d.centroid_px = {pixel.pixel.x(), pixel.pixel.y()};
+    d.area_px = 30.0;
+    d.certainty = 1.0;
+    detections.push_back(d);
+  }
+  geometry::GeometryIdentifier identifier;
+  core::IdentifierInput input;
+  input.detections = &detections;
+  input.uuv = &uuv;
+  input.camera = &camera;
+  input.candidates = {1, 2, 3, 4, 5};
+  const auto identities = identifier.identify(input);
+  QVERIFY2(identities, identities.isOk() ? "" : identities.error().c_str());
+  QCOMPARE(identities->size(), std::size_t{5});
+  for (const auto& identity : identities.value()) {
+    QCOMPARE(identity.method, std::string("layout"));
+    QCOMPARE(identity.led_index, identity.detection_index - 1);
+  }
+  // Two candidates: the larger is the homing LED while tracking, nothing for a single frame.
+  detections[2].area_px = 90.0;
+  input.candidates = {2, 3};
+  const auto guessed = identifier.identify(input);
+  QVERIFY(guessed);
+  QCOMPARE(guessed->size(), std::size_t{1});
+  QCOMPARE(guessed->front().method, std::string("homing guess"));
+  QCOMPARE(guessed->front().detection_index, std::size_t{2});
+  QCOMPARE(guessed->front().led_index, uuv.homingLedIndex());
+  QVERIFY(guessed->front().confidence < 1.0);
+  input.sequence = false;
+  QVERIFY(identifier.identify(input)->empty());
+  input.candidates = {};
+  QVERIFY(identifier.identify(input)->empty());  // called on frames without candidates too
+  // The schema's limits and its one rule beyond them.
+  core::ParameterSet loose;
+  loose.set("seed_gate_fraction", 0.01);
+  QVERIFY(!identifier.setParameters(loose));
+  core::ParameterSet out_of_range;
+  out_of_range.set("max_candidates", std::int64_t{9});
+  QVERIFY(!identifier.setParameters(out_of_range));
+  QVERIFY2(geometry::geometryParameterBinder().status().isOk(),
+           geometry::geometryParameterBinder().status().message().c_str());
 }
 
 QTEST_GUILESS_MAIN(TestLedAssignment)

@@ -221,7 +221,7 @@ void MainWindow::rebuildPluginMenus() {
     if (!none_label.isEmpty()) addChoice(none_label, none_id);
     for (const auto* info : registry_->ofKind(kind)) addChoice(pluginLabel(*info), info->id);
   };
-  addRole(tr("Identifier"), core::PluginKind::Identifier, current.identifier, tr("built-in layout rule"), "",
+  addRole(tr("Identifier"), core::PluginKind::Identifier, current.identifier, tr("none (no pose)"), "",
           &core::Configuration::identifier);
   addRole(tr("Solver"), core::PluginKind::Solver, current.solver, QString(), "", &core::Configuration::solver);
   addRole(tr("Filter"), core::PluginKind::Filter, current.hasFilter() ? current.filter : "none", tr("none"), "none",

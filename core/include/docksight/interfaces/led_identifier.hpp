@@ -21,17 +21,25 @@ namespace docksight::core {
 
 struct IdentifierInput final {
   const Frame* frame = nullptr;
-  const std::vector<Detection>* detections = nullptr;  // the frame's fused detections
+  const std::vector<Detection>* detections = nullptr;  // the frame's fused detections, best first
+  // The detections that may be LEDs, best first: the tracker's confirmed LEDs seen this frame
+  // while tracking, the certain ones for a frame on its own. Empty on frames with none: an
+  // identifier is called on every frame, so that a decoder sees an LED's off frames too.
+  std::vector<std::size_t> candidates;
   const std::vector<Track>* tracks = nullptr;          // confirmed tracks point into detections
   const UuvModel* uuv = nullptr;
   const CameraModel* camera = nullptr;
   std::optional<Pose> prior_pose;                      // previous or predicted pose
+  // The frames follow one another (the tracker runs); false for a frame identified on its own.
+  bool sequence = true;
 };
 
 class LedIdentifier {
  public:
   virtual ~LedIdentifier() = default;
   virtual Status setParameters(const ParameterSet& parameters) = 0;
+  // Which candidates are which model LEDs, each with how it was decided (LedIdentity::method),
+  // its confidence and whether another assignment fits as well.
   virtual Result<std::vector<LedIdentity>> identify(const IdentifierInput& input) = 0;
   // Forget the sequence history (after Lost, or when the source changes).
   virtual void reset() = 0;
@@ -45,5 +53,5 @@ class LedIdentifierFactory {
 
 }  // namespace docksight::core
 
-#define DOCKSIGHT_LED_IDENTIFIER_IID "org.docksight.LedIdentifier/1"
+#define DOCKSIGHT_LED_IDENTIFIER_IID "org.docksight.LedIdentifier/2"
 Q_DECLARE_INTERFACE(docksight::core::LedIdentifierFactory, DOCKSIGHT_LED_IDENTIFIER_IID)

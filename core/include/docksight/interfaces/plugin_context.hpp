@@ -18,6 +18,6 @@ struct PluginContext final {
 
 // Bumped whenever any interface below changes incompatibly; every plugin's metadata states the
 // api_version it was built against and the registry refuses others.
-inline constexpr int kPluginApiVersion = 1;
+inline constexpr int kPluginApiVersion = 2;
 
 }  // namespace docksight::core

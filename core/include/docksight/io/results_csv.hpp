@@ -10,21 +10,24 @@
 #include "docksight/frame_result.hpp"
 #include "docksight/io/csv.hpp"
 #include "docksight/status.hpp"
+#include "docksight/uuv_model.hpp"
 
 namespace docksight::core {
 
 class ResultsCsvWriter final {
  public:
-  static Result<std::unique_ptr<ResultsCsvWriter>> create(const std::string& path);
+  // `uuv` names the per-LED columns.
+  static Result<std::unique_ptr<ResultsCsvWriter>> create(const std::string& path, const UuvModel& uuv);
   Status write(const FrameResult& result);
   Status flush() { return csv_->flush(); }
   // The file appears, whole, at its name (see CsvWriter).
   Status finish() { return csv_->finish(); }
-  static std::vector<std::string> columns();
+  static std::vector<std::string> columns(const UuvModel& uuv);
 
  private:
   ResultsCsvWriter() = default;
   std::unique_ptr<CsvWriter> csv_;
+  std::size_t led_count_ = 0;
 };
 
 }  // namespace docksight::core

@@ -1,6 +1,6 @@
 #pragma once
-// The interim identification rule (until an identifier plugin replaces it): which detection is
-// which LED, by pose hypotheses checked against the whole layout.
+// The geometry identifier's rule: which detection is which LED, by pose hypotheses checked
+// against the whole layout.
 //
 // Hypotheses: every group of three candidate detections (at most `max_candidates`, best
 // first) assigned to every ordered group of three model LEDs gives up to four P3P poses. A pose
@@ -26,33 +26,34 @@
 #include "docksight/status.hpp"
 #include "docksight/uuv_model.hpp"
 
-namespace docksight::core {
+namespace docksight::plugins::geometry {
 
+// Each member is a parameter of metadata.json (defaults, ranges and help are there).
 struct LedAssignmentOptions final {
-  double pixel_sigma_px = 1.0;        // noise given to every correspondence
-  std::size_t max_candidates = 8;     // detections considered, best first
+  double pixel_sigma_px{};        // noise given to every correspondence
+  std::size_t max_candidates{};   // detections considered, best first
   // Attitude window: a docking UUV is roughly level and roughly nose-on. The yaw offset is
   // measured from the line of sight (nose pointing at the camera: yaw = 180 deg + bearing).
-  double max_roll_deg = 30.0;
-  double max_pitch_deg = 30.0;
-  double max_yaw_offset_deg = 90.0;
+  double max_roll_deg{};
+  double max_pitch_deg{};
+  double max_yaw_offset_deg{};
   // A detection is taken for an LED when it lies within the gate of the LED's predicted pixel:
   // gate = max(gate_sigma * pixel_sigma_px, gate_fraction * the layout's image extent), the
   // second term for model errors (calibration, LED positions) that grow with the image size.
-  double gate_sigma = 5.0;
-  double gate_fraction = 0.03;
+  double gate_sigma{};
+  double gate_fraction{};
   // The looser gate of a three-LED seed pose, before its refinement with every matched LED.
-  double seed_gate_fraction = 0.12;
+  double seed_gate_fraction{};
   // LEDs whose line of sight passes within this distance of the hull's surface (or whose pixel
   // lies within `image_margin_px` of the image border) are neither required nor forbidden.
-  double visibility_margin_m = 0.02;
-  double image_margin_px = 3.0;
+  double visibility_margin_m{};
+  double image_margin_px{};
   // Soft preference for a level attitude: roll and pitch cost (angle / sigma)^2.
-  double attitude_sigma_deg = 10.0;
+  double attitude_sigma_deg{};
   // With a prior pose: cost (poseDistance / prior_tolerance)^2, capped at one outlier cost.
-  double prior_tolerance = 0.15;
+  double prior_tolerance{};
   // Hypotheses refined after the seed stage.
-  std::size_t refined_hypotheses = 8;
+  std::size_t refined_hypotheses{};
 };
 
 // Error for a model the rule cannot handle (fewer than three LEDs or more than eight, which
@@ -60,9 +61,8 @@ struct LedAssignmentOptions final {
 // detections or when no hypothesis fits the attitude window. The correspondences name the
 // detections they assign by their exact pixel, in detection order; detections taken for
 // no LED (false detections) are left out.
-Result<std::vector<Correspondence>> assignLedsByLayout(const std::vector<Detection>& detections, const UuvModel& uuv,
-                                                       const CameraModel& camera,
-                                                       const LedAssignmentOptions& options = {},
-                                                       const std::optional<Pose>& prior = std::nullopt);
+core::Result<std::vector<core::Correspondence>> assignLedsByLayout(
+    const std::vector<core::Detection>& detections, const core::UuvModel& uuv, const core::CameraModel& camera,
+    const LedAssignmentOptions& options, const std::optional<core::Pose>& prior = std::nullopt);
 
-}  // namespace docksight::core
+}  // namespace docksight::plugins::geometry

@@ -1,4 +1,4 @@
-#include "docksight/pose/led_assignment.hpp"
+#include "layout_assignment.hpp"
 
 #include <algorithm>
 #include <array>
@@ -15,7 +15,9 @@
 #include "docksight/pose/pose_refinement.hpp"
 #include "docksight/units.hpp"
 
-namespace docksight::core {
+namespace docksight::plugins::geometry {
+
+using namespace core;
 
 namespace {
 
@@ -287,4 +289,4 @@ Result<std::vector<Correspondence>> assignLedsByLayout(const std::vector<Detecti
   return correspondences;
 }
 
-}  // namespace docksight::core
+}  // namespace docksight::plugins::geometry
