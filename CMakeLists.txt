@@ -8,6 +8,15 @@ option(DOCKSIGHT_PLUGIN_ARAVIS "Build the Aravis (GenICam) camera source plugin"
 # Hot pixel kernels compiled for AVX2 and the x86-64 baseline, one picked at load time. OFF
 # builds the baseline alone (the sanitizer build in scripts/test.sh, so that CI tests both).
 option(DOCKSIGHT_CPU_DISPATCH "Compile hot pixel kernels per instruction set, chosen at load time" ON)
+# A libFuzzer build (clang only): core and one fuzz program per parser in tests/fuzz, nothing
+# else. scripts/test.sh builds it third and runs every program for a bounded time.
+option(DOCKSIGHT_FUZZ "Build core and the libFuzzer targets of its parsers (clang)" OFF)
+if(DOCKSIGHT_FUZZ)
+  set(DOCKSIGHT_UI OFF)
+  set(DOCKSIGHT_BENCHMARKS OFF)
+  set(DOCKSIGHT_CPU_DISPATCH OFF)
+  set(DOCKSIGHT_SANITIZE OFF)
+endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -38,6 +47,15 @@ if(DOCKSIGHT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(DOCKSIGHT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "DOCKSIGHT_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage feedback for everything the parsers call in core; the fuzz programs link libFuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
@@ -54,6 +72,10 @@ endif()
 enable_testing()
 
 add_subdirectory(core)
+if(DOCKSIGHT_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(plugins)
 if(DOCKSIGHT_UI)
   add_subdirectory(ui)

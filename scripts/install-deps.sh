@@ -15,6 +15,8 @@ packages=(
   libaravis-dev libusb-1.0-0-dev aravis-tools
   # tests and benchmarks
   libbenchmark-dev xvfb xauth x11-apps libgl1-mesa-dri
+  # fuzzing (libFuzzer comes with clang's runtime libraries)
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

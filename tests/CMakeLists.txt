@@ -40,3 +40,5 @@ if(DOCKSIGHT_UI)
   add_subdirectory(gui)
 endif()
 add_subdirectory(benchmarks)
+# The fuzz targets' seed corpora, replayed in every ordinary build (see tests/fuzz).
+add_subdirectory(fuzz)

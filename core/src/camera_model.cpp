@@ -35,23 +35,29 @@ Eigen::Vector2d CameraModel::distort(const Eigen::Vector2d& n) const {
           y * radial + k[2] * (r2 + 2.0 * y * y) + 2.0 * k[3] * x * y};
 }
 
-Eigen::Vector2d CameraModel::undistort(const Eigen::Vector2d& d) const {
+std::optional<Eigen::Vector2d> CameraModel::undistort(const Eigen::Vector2d& d) const {
   if (!distortion) return d;
   // Fixed-point iteration on n = (d - tangential(n)) / radial(n); converges for the moderate
   // distortion of real lenses. Stops early once the residual is far below a pixel.
   const auto& k = distortion->k;
   Eigen::Vector2d n = d;
   constexpr int kMaxIterations = 50;
-  for (int i = 0; i < kMaxIterations; ++i) {
+  for (int i = 0; i < kMaxIterations && n.allFinite(); ++i) {
     const double x = n.x(), y = n.y();
     const double r2 = x * x + y * y;
     const double radial = 1.0 + r2 * (k[0] + r2 * (k[1] + r2 * k[4]));
     const double dx = 2.0 * k[2] * x * y + k[3] * (r2 + 2.0 * x * x);
     const double dy = k[2] * (r2 + 2.0 * y * y) + 2.0 * k[3] * x * y;
     const Eigen::Vector2d next((d.x() - dx) / radial, (d.y() - dy) / radial);
-    if ((next - n).squaredNorm() < 1e-30) return next;
+    if ((next - n).squaredNorm() < 1e-30) {
+      n = next;
+      break;
+    }
     n = next;
   }
+  // A strong or unusual lens can make the iteration wander or diverge: only a point that
+  // distorts back onto the pixel (to a millionth of the focal length) is an answer.
+  if (!n.allFinite() || (distort(n) - d).norm() > 1e-6 * std::max(1.0, d.norm())) return std::nullopt;
   return n;
 }
 
@@ -109,8 +115,9 @@ std::optional<Eigen::Vector2d> CameraModel::project(const Eigen::Vector3d& x) co
 
 std::optional<Ray> CameraModel::unproject(const Eigen::Vector2d& pixel) const {
   if (!pixel.allFinite()) return std::nullopt;
-  const Eigen::Vector2d image_plane =
-      undistort(Eigen::Vector2d((pixel.x() - p0_px) / fx_px, (pixel.y() - q0_px) / fy_px));
+  const auto undistorted = undistort(Eigen::Vector2d((pixel.x() - p0_px) / fx_px, (pixel.y() - q0_px) / fy_px));
+  if (!undistorted) return std::nullopt;
+  const Eigen::Vector2d image_plane = *undistorted;
   Ray ray;
   if (!refraction) {
     ray.origin_m = Eigen::Vector3d::Zero();

@@ -72,7 +72,9 @@ class CameraModel final {
 
  private:
   Eigen::Vector2d distort(const Eigen::Vector2d& normalised) const;
-  Eigen::Vector2d undistort(const Eigen::Vector2d& distorted) const;
+  // Empty where the lens model has no inverse (beyond the fold of a strongly distorting lens:
+  // the iteration does not settle on a point that distorts back to `distorted`).
+  std::optional<Eigen::Vector2d> undistort(const Eigen::Vector2d& distorted) const;
 };
 
 }  // namespace docksight::core

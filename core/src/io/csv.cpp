@@ -94,8 +94,14 @@ Result<CsvTable> readCsv(const std::string& path) {
 std::string formatNumber(double value, int decimals) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  // Fixed-point digits for everything a DockSight file normally holds; beyond 1e15 (a
+  // user's value refused later, or a far-off frame number) the shortest exact form, which fixed
+  // point would not fit in the buffer.
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  if (std::fabs(value) < 1.0e15)
+    std::snprintf(buffer, sizeof buffer, "%.*f", std::clamp(decimals, 0, 17), value);
+  else
+    std::snprintf(buffer, sizeof buffer, "%.17g", value);
   return buffer;
 }
 

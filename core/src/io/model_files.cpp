@@ -10,7 +10,6 @@ namespace docksight::core {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxImageSide_px = 65536;
 
 QJsonArray toArray(std::initializer_list<double> values) {
