@@ -23,6 +23,7 @@ add_library(docksight_core SHARED
   src/pipeline/detection_stage.cpp
   src/pipeline/filter_stage.cpp
   src/pipeline/identification_stage.cpp
+  src/pipeline/led_search.cpp
   src/pipeline/parameter_owner_table.cpp
   src/pipeline/pipeline.cpp
   src/pipeline/pipeline_create.cpp

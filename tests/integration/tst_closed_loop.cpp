@@ -2,6 +2,7 @@
 // the frames it sees next (issue: tracker). Each test runs a scenario end to end.
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 
 #include "docksight/io/model_files.hpp"
@@ -127,6 +128,8 @@ class TestClosedLoop final : public QObject {
   void distractorNeverBecomesATrack();
   void dimLedsTrackWithLongerExposure();
   void smallestBlobKeepsTheFinLedsNearTheUuv();
+  void activeSearchKeepsTheVisibleLedsInThePose_data();
+  void activeSearchKeepsTheVisibleLedsInThePose();
 };
 
 void TestClosedLoop::dockingApproachAt20mDepth() {
@@ -135,6 +138,11 @@ void TestClosedLoop::dockingApproachAt20mDepth() {
   options.scenario_options.start_range_m = 13.0;
   options.scenario_options.end_range_m = 2.0;
   options.scenario_options.seed = 7;
+  // The band controller alone on the report's watched blob, the largest (the shipped
+  // configuration watches the smallest, with active search; smallestBlobKeepsTheFinLedsNearTheUuv
+  // and activeSearchKeepsTheVisibleLedsInThePose measure those).
+  options.tracker.insert(QStringLiteral("exposure_blob"), QStringLiteral("largest"));
+  options.tracker.insert(QStringLiteral("search_radius_px"), 0.0);
   const Run run = runClosedLoop(options);
   const auto initializing = firstFrameIn(run, TrackerState::Initializing);
   const auto acquiring = firstFrameIn(run, TrackerState::Acquiring);
@@ -309,6 +317,79 @@ void TestClosedLoop::smallestBlobKeepsTheFinLedsNearTheUuv() {
   QVERIFY(s.poses > l.poses);
   // Still most of the way in: the watched fin LED does not hand over to the nose.
   QVERIFY(2 * s.three_or_more >= s.frames);
+}
+
+namespace {
+
+// What a docking controller needs from an approach, scored against the simulator's truth.
+struct ApproachFigures {
+  std::size_t after_first_pose = 0, poses_after_first = 0;  // frames from the first 6-DOF pose on
+  std::size_t four_visible = 0, four_used = 0;              // of those, with 4+ LEDs visible
+  std::size_t poses = 0, wrong_poses = 0;                   // wrong: position off by over 5 % of range
+  double coverage() const { return after_first_pose ? double(poses_after_first) / double(after_first_pose) : 0.0; }
+  double fourUsed() const { return four_visible ? double(four_used) / double(four_visible) : 0.0; }
+  double wrong() const { return poses ? double(wrong_poses) / double(poses) : 1.0; }
+};
+
+ApproachFigures scoreApproach(const Run& run) {
+  ApproachFigures figures;
+  bool posed = false;
+  for (const FrameResult& r : run.results) {
+    const bool pose = r.measurement && r.measurement->valid && !r.measurement->homing_only;
+    posed = posed || pose;
+    if (!posed) continue;
+    ++figures.after_first_pose;
+    figures.poses_after_first += pose;
+    const auto& truth = *r.frame->truth;
+    const auto visible = std::count_if(truth.leds.begin(), truth.leds.end(), [](const auto& led) { return led.visible; });
+    if (visible >= 4) {
+      ++figures.four_visible;
+      figures.four_used += pose && r.measurement->n_leds >= 4;
+    }
+    if (pose) {
+      ++figures.poses;
+      const double error_m = (r.measurement->pose.position_m - truth.pose.position_m).norm();
+      figures.wrong_poses += error_m > 0.05 * truth.pose.range_m();
+    }
+  }
+  return figures;
+}
+
+}  // namespace
+
+// Active search: the last pose says where every visible LED is; a fin the exposure leaves dim
+// beside the bright nose stays tracked, and one coming out from behind the hull joins at once.
+// With it the pose uses the LEDs there are, all the way in; without it the same approach loses
+// the fins near the dock.
+void TestClosedLoop::activeSearchKeepsTheVisibleLedsInThePose_data() {
+  QTest::addColumn<double>("depth_m");
+  QTest::addColumn<unsigned>("seed");
+  QTest::newRow("3 m depth") << 3.0 << 11u;
+  QTest::newRow("20 m depth") << 20.0 << 12u;
+}
+
+void TestClosedLoop::activeSearchKeepsTheVisibleLedsInThePose() {
+  QFETCH(double, depth_m);
+  QFETCH(unsigned, seed);
+  RunOptions on;
+  on.scenario_options.depth_m = depth_m;
+  on.scenario_options.seed = seed;
+  on.tracker = QJsonObject{};  // the shipped configuration's tracker as it is
+  RunOptions off = on;
+  off.tracker.insert(QStringLiteral("search_radius_px"), 0.0);
+  const ApproachFigures with = scoreApproach(runClosedLoop(on));
+  const ApproachFigures without = scoreApproach(runClosedLoop(off));
+  for (const auto& [name, f] : {std::pair{"search on", with}, {"search off", without}})
+    qInfo("%s: pose in %.1f %% of %zu frames after the first; 4+ LEDs used in %.1f %% of %zu frames with 4+ visible; "
+          "%zu of %zu poses off by over 5 %% of range",
+          name, 100.0 * f.coverage(), f.after_first_pose, 100.0 * f.fourUsed(), f.four_visible, f.wrong_poses, f.poses);
+  QVERIFY(with.after_first_pose > 50 && with.four_visible > 50);  // the approach reached the dock
+  // Never wrong first, then more of the approach with a pose, and with the LEDs there are.
+  QVERIFY(with.wrong() <= 0.01);
+  QVERIFY(with.coverage() > without.coverage());
+  QVERIFY(with.fourUsed() > without.fourUsed());
+  QVERIFY(with.coverage() >= 0.85);
+  QVERIFY(with.fourUsed() >= 0.75);
 }
 
 QTEST_GUILESS_MAIN(TestClosedLoop)

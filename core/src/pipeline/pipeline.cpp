@@ -9,6 +9,7 @@
 #include "docksight/tracking/stage_schedule.hpp"
 #include "docksight/tracking/tracker.hpp"
 #include "filter_stage.hpp"
+#include "led_search.hpp"
 #include "identification_stage.hpp"
 #include "parameter_owner_table.hpp"
 #include "solver_stage.hpp"
@@ -242,6 +243,7 @@ void Pipeline::reset() {
   identification_->reset();
   filtering_->reset();
   last_pose_.reset();
+  search_pose_.reset();
   next_regions_.clear();
   last_state_ = TrackerState::Initializing;
 }
@@ -296,8 +298,13 @@ void Pipeline::runStages(const FramePtr& frame, FrameResult& result) {
   result.measurement = solving_->solve(result.detections, result.identities, priorPose(), log);
   if (!single_frame) {
     result.estimate = filtering_->filter(frame->timestamp_ns, result.measurement, log);
-    if (result.measurement && result.measurement->valid && !result.measurement->homing_only)
+    if (result.measurement && result.measurement->valid && !result.measurement->homing_only) {
       last_pose_ = result.measurement->pose;
+      if (result.measurement->n_leds >= static_cast<int>(settings_.search_min_leds) && !result.measurement->ambiguous) {
+        search_pose_ = result.measurement->pose;
+        search_pose_time_s_ = frame->timestamp_s();
+      }
+    }
   }
 }
 
@@ -350,6 +357,12 @@ void Pipeline::track(const Frame& frame, FrameResult& result, StageLog& log) {
     if (last_pose_) input.range_m = last_pose_->range_m();
     input.led_count = components_.uuv.leds.size();
     input.image_size_px = frame.image.size();
+    // Active search: the recent pose says where the LEDs are (the UUV moves a few pixels a
+    // frame; the tracker's search radius covers that).
+    if (search_pose_ && tracker_->settings().search_radius_px > 0.0 &&
+        frame.timestamp_s() - search_pose_time_s_ <= settings_.search_pose_max_age_s)
+      input.expected_led_px = expectedLedPixels(*search_pose_, components_.uuv, components_.camera,
+                                                settings_.search_hull_margin_m, settings_.search_image_margin_px);
     tracked = tracker_->update(input);
   }
   result.state = tracked.state;
@@ -366,6 +379,7 @@ void Pipeline::track(const Frame& frame, FrameResult& result, StageLog& log) {
   if (tracked.state != TrackerState::Tracking && last_state_ == TrackerState::Tracking) {
     // Leaving Tracking: the next pose is a cold start and the history is stale.
     last_pose_.reset();
+    search_pose_.reset();
     identification_->reset();
     filtering_->reset();
   }

@@ -14,6 +14,18 @@ const ParameterBinder<PipelineSettings>& pipelineParameterBinder() {
                       "own (no tracker, no prior pose, no warm start)"),
       Declare::real("single_frame_min_certainty", &PipelineSettings::single_frame_min_certainty, 0.3, 0.0, 1.0, "",
                     "single_frame mode: the least certainty a detection needs to be identified"),
+      Declare::real("search_pose_max_age_s", &PipelineSettings::search_pose_max_age_s, 0.5, 0.0, 60.0, "s",
+                    "active search: the last 6-DOF pose predicts where the LEDs are for this long after it was "
+                    "solved (0: off)"),
+      Declare::integer("search_min_leds", &PipelineSettings::search_min_leds, 4, 3, 64, "LEDs",
+                       "active search: only a pose solved from at least this many LEDs, and not ambiguous, predicts "
+                       "where the LEDs are (three fit a wrong P3P root exactly, which would then vouch for wrong "
+                       "tracks)"),
+      Declare::real("search_hull_margin_m", &PipelineSettings::search_hull_margin_m, 0.02, 0.0, 1.0, "m",
+                    "active search: only LEDs whose line of sight clears the hull by this much are searched for "
+                    "(one just behind the silhouette shows a glow, not its centre)"),
+      Declare::real("search_image_margin_px", &PipelineSettings::search_image_margin_px, 4.0, 0.0, 1000.0, "px",
+                    "active search: only LEDs predicted at least this far inside the image are searched for"),
   });
   return binder;
 }

@@ -43,10 +43,22 @@ void TrackAssociator::clear() {
   // Ids stay unique within a run: next_id_ is not rewound.
 }
 
+bool nearExpected(const cv::Point2d& pixel, const std::vector<cv::Point2d>* expected_px, double radius_px) {
+  if (expected_px == nullptr || radius_px <= 0.0) return false;
+  return std::any_of(expected_px->begin(), expected_px->end(),
+                     [&](const cv::Point2d& expected) { return distance(pixel, expected) <= radius_px; });
+}
+
 void TrackAssociator::update(const AssociationStep& step) {
   static const std::vector<Detection> kNone;
   const std::vector<Detection>& detections = step.detections != nullptr ? *step.detections : kNone;
   const double now_s = step.frame_time_s;
+  // The certainty a detection needs, relaxed where the pose predicts an LED.
+  const auto required = [&](const Detection& detection, double threshold) {
+    return nearExpected(detection.centroid_px, step.expected_px, step.expected_radius_px)
+               ? std::min(threshold, step.expected_min_certainty)
+               : threshold;
+  };
 
   // Gate every (track, detection) pair.
   std::vector<cv::Point2d> predictions;
@@ -55,7 +67,7 @@ void TrackAssociator::update(const AssociationStep& step) {
   std::vector<Candidate> candidates;
   for (std::size_t d = 0; d < detections.size(); ++d) {
     const Detection& detection = detections[d];
-    if (!usable(detection) || detection.certainty < step.continue_min_certainty) continue;
+    if (!usable(detection) || detection.certainty < required(detection, step.continue_min_certainty)) continue;
     for (std::size_t t = 0; t < tracks_.size(); ++t) {
       const double innovation_px = distance(detection.centroid_px, predictions[t]);
       if (innovation_px > step.gate_px) continue;
@@ -121,7 +133,8 @@ void TrackAssociator::update(const AssociationStep& step) {
   if (!step.allow_new_tracks) return;
   for (std::size_t d = 0; d < detections.size() && tracks_.size() < settings_.max_tracks; ++d) {
     const Detection& detection = detections[d];
-    if (detection_used[d] || !usable(detection) || detection.certainty < step.new_track_min_certainty) continue;
+    if (detection_used[d] || !usable(detection) || detection.certainty < required(detection, step.new_track_min_certainty))
+      continue;
     TrackedLed led;
     led.track.id = next_id_++;
     led.track.position_px = detection.centroid_px;

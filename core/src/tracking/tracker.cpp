@@ -321,6 +321,9 @@ void Tracker::associate(Step& step) {
     // Hysteresis: the certainty that started a track keeps it; a new one needs the raised one.
     association.new_track_min_certainty = settings_.min_certainty;
     association.continue_min_certainty = std::min(settings_.min_certainty, settings_.acquiring_min_certainty);
+    association.expected_px = &step.input.expected_led_px;
+    association.expected_radius_px = settings_.search_radius_px;
+    association.expected_min_certainty = settings_.search_min_certainty;
   } else if (state_ == TrackerState::Lost) {
     association.gate_px = settings_.gate_px + settings_.lost_gate_growth_px_s * (step.now_s - state_since_s_);
     association.hold_motion = true;
@@ -397,20 +400,41 @@ void Tracker::confirmTracks(Step& step) {
       led.track.age_frames = 0;
       continue;
     }
-    if (led.persistedS(step.now_s) < settings_.persistence_s || led.hitFraction() < settings_.min_hit_fraction) {
+    // Where the pose predicts an LED no tracked LED covers, the pose vouches for the newcomer.
+    const bool predicted = group_rule && atFreeExpectedPosition(step, led);
+    const double persistence_s = predicted ? settings_.search_persistence_s : settings_.persistence_s;
+    if (led.persistedS(step.now_s) < persistence_s || led.hitFraction() < settings_.min_hit_fraction) {
       continue;
     }
-    if (group_rule && !consistentWithGroup(led)) continue;
+    if (group_rule && !predicted && !consistentWithGroup(led)) continue;
     led.track.confirmed = true;
     ++confirmed;
     if (state_ == TrackerState::Tracking) {
       step.output.events.push_back("track " + std::to_string(led.track.id) + " confirmed: persisted " +
-                                   fixed(led.persistedS(step.now_s), 1) + " s, moving with the tracked LEDs");
+                                   fixed(led.persistedS(step.now_s), 1) + " s, " +
+                                   (predicted ? "where the pose predicts an LED" : "moving with the tracked LEDs"));
     }
   }
   // This frame's tracks are final here (only clearing them follows, and a cleared watched LED
   // is simply not found): choose the watched LED once, for the controller and the output.
   updateWatchedBlob();
+}
+
+bool Tracker::atFreeExpectedPosition(const Step& step, const TrackedLed& candidate) const {
+  const double radius_px = settings_.search_radius_px;
+  for (const auto& expected : step.input.expected_led_px) {
+    if (radius_px <= 0.0 ||
+        std::hypot(candidate.last_measured_px.x - expected.x, candidate.last_measured_px.y - expected.y) > radius_px)
+      continue;
+    // Taken when a confirmed LED seen this frame is already there (a second blob beside a
+    // tracked LED is a fragment or a reflection, not another LED).
+    const bool taken = std::any_of(associator_.tracks().begin(), associator_.tracks().end(), [&](const TrackedLed& led) {
+      return led.track.confirmed && led.track.consecutive_misses == 0 &&
+             std::hypot(led.track.position_px.x - expected.x, led.track.position_px.y - expected.y) <= radius_px;
+    });
+    if (!taken) return true;
+  }
+  return false;
 }
 
 std::size_t Tracker::confirmedSeenFor(double now_s, double duration_s) const {
@@ -490,22 +514,30 @@ void Tracker::updateWatchedBlob() {
     return b == nullptr || (smallest ? a.track.last_detection.area_px < b->track.last_detection.area_px
                                      : a.track.last_detection.area_px > b->track.last_detection.area_px);
   };
-  const auto eligible = [](const TrackedLed& led) {
-    return led.track.confirmed && led.track.consecutive_misses == 0 && std::isfinite(led.track.last_detection.area_px);
-  };
+  // A track only the active search keeps (its blob below the certainty any state asks for) is
+  // a poor guide: chasing a glow at the hull's edge would run the exposure away. Such tracks
+  // are watched only when no other is seen (every LED faint: the exposure must rise).
+  const double steering_certainty = std::min(settings_.min_certainty, settings_.acquiring_min_certainty);
   const TrackedLed* best = nullptr;
   const TrackedLed* best_preferred = nullptr;
   const TrackedLed* current = nullptr;
   const TrackedLed* current_preferred = nullptr;
-  for (const auto& led : associator_.tracks()) {
-    if (!eligible(led)) continue;
-    const bool preferred = !settings_.exposure_blob_detector.empty() &&
-                           led.track.last_detection.foundBy(settings_.exposure_blob_detector);
-    const bool is_current = watched_track_id_ && led.track.id == *watched_track_id_;
-    if (better(led, best)) best = &led;
-    if (is_current) current = &led;
-    if (preferred && better(led, best_preferred)) best_preferred = &led;
-    if (preferred && is_current) current_preferred = &led;
+  for (const double floor : {steering_certainty, 0.0}) {
+    const auto eligible = [floor](const TrackedLed& led) {
+      return led.track.confirmed && led.track.consecutive_misses == 0 &&
+             std::isfinite(led.track.last_detection.area_px) && led.track.last_detection.certainty >= floor;
+    };
+    for (const auto& led : associator_.tracks()) {
+      if (!eligible(led)) continue;
+      const bool preferred = !settings_.exposure_blob_detector.empty() &&
+                             led.track.last_detection.foundBy(settings_.exposure_blob_detector);
+      const bool is_current = watched_track_id_ && led.track.id == *watched_track_id_;
+      if (better(led, best)) best = &led;
+      if (is_current) current = &led;
+      if (preferred && better(led, best_preferred)) best_preferred = &led;
+      if (preferred && is_current) current_preferred = &led;
+    }
+    if (best != nullptr) break;
   }
   // Blobs of the preferred detector first, as the report's controller reads threshold blobs.
   if (best_preferred != nullptr) {
@@ -592,6 +624,11 @@ void Tracker::buildRegionsOfInterest(Step& step) {
     const double side = std::max(settings_.roi_size_px, settings_.roi_blob_factor * blob_side_px);
     builder.addSquare(centre, side);
     if (led.track.confirmed) confirmed_positions.push_back(centre);
+  }
+  // Active search: a window wherever the pose puts a model LED, tracked or not.
+  if (settings_.search_radius_px > 0.0) {
+    for (const auto& expected : step.input.expected_led_px)
+      builder.addSquare(expected, std::max(settings_.roi_size_px, 2.0 * settings_.search_radius_px));
   }
   if (!confirmed_positions.empty() && confirmed_positions.size() < step.input.led_count) {
     // Where the UUV's other LEDs can be: the confirmed ones' box grown by the group margin.

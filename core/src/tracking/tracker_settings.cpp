@@ -59,6 +59,15 @@ const ParameterBinder<TrackerSettings>& trackerParameterBinder() {
                     "or by this fraction of the box's larger side, whichever is more"),
       Declare::real("lost_after_s", &TrackerSettings::lost_after_s, 0.5, 0.0, 600.0, "s",
                     "Tracking goes to Lost when no confirmed track has been seen for this long"),
+      // Active search
+      Declare::real("search_radius_px", &TrackerSettings::search_radius_px, 8.0, 0.0, 1000.0, "px",
+                    "in Tracking, a detection this close to where the last pose puts a model LED is taken with "
+                    "search_min_certainty and a new track there is reported after search_persistence_s (0: off)"),
+      Declare::real("search_min_certainty", &TrackerSettings::search_min_certainty, 0.03, 0.0, 1.0, "",
+                    "the least certainty of a detection where the pose predicts an LED (a dim LED the exposure "
+                    "set for the brightest one leaves faint)"),
+      Declare::real("search_persistence_s", &TrackerSettings::search_persistence_s, 0.2, 0.0, 600.0, "s",
+                    "a new track where the pose predicts an untracked LED is reported after this long"),
       // Lost
       Declare::real("reacquire_s", &TrackerSettings::reacquire_s, 0.3, 0.0, 600.0, "s",
                     "Lost goes back to Tracking when confirmed tracks have been seen again this long"),

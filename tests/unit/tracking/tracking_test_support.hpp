@@ -49,6 +49,7 @@ class TrackerDriver final {
   double exposure_max_us = 1.0e7;   // above the start exposure: room to go up
   bool exposure_control = true;     // false: a recording
   std::size_t led_count = 5;
+  std::vector<cv::Point2d> expected_led_px;  // where "the pose" puts the LEDs (active search)
   std::vector<std::string> events;  // all events so far
   std::vector<double> commands_us;  // every command emitted
 
@@ -64,6 +65,7 @@ class TrackerDriver final {
     input.exposure_control = exposure_control;
     input.led_count = led_count;
     input.image_size_px = cv::Size(696, 520);
+    input.expected_led_px = expected_led_px;
     core::TrackerOutput output = tracker.update(input);
     events.insert(events.end(), output.events.begin(), output.events.end());
     if (output.exposure_command_us) {

@@ -170,6 +170,43 @@ class TestTrackAssociator final : public QObject {
     QCOMPARE(associator.tracks().front().track.hits, 2);
   }
 
+  // Active search: where the pose predicts an LED, a dim detection starts or continues a track
+  // that elsewhere would need the full certainty.
+  void expectedPositionsRelaxCertainty_data() {
+    QTest::addColumn<double>("offset_px");
+    QTest::addColumn<double>("certainty");
+    QTest::addColumn<bool>("tracked");
+    QTest::newRow("on the prediction, dim") << 0.0 << 0.05 << true;
+    QTest::newRow("inside the radius, dim") << 5.0 << 0.05 << true;
+    QTest::newRow("outside the radius, dim") << 9.0 << 0.05 << false;
+    QTest::newRow("on the prediction, below the search floor") << 0.0 << 0.01 << false;
+    QTest::newRow("outside the radius, bright") << 9.0 << 0.5 << true;
+  }
+  void expectedPositionsRelaxCertainty() {
+    QFETCH(double, offset_px);
+    QFETCH(double, certainty);
+    QFETCH(bool, tracked);
+    const std::vector<cv::Point2d> expected{{200.0, 150.0}, {50.0, 50.0}};
+    const std::vector<Detection> detections{syntheticLed({200.0 + offset_px, 150.0}, certainty)};
+    TrackAssociator associator(defaultTrackerSettings().association);
+    AssociationStep step = stepAt(0.0, detections);
+    step.new_track_min_certainty = 0.3;
+    step.continue_min_certainty = 0.1;
+    step.expected_px = &expected;
+    step.expected_radius_px = 6.0;
+    step.expected_min_certainty = 0.03;
+    associator.update(step);
+    QCOMPARE(associator.tracks().size(), std::size_t{tracked ? 1u : 0u});
+
+    // The same relaxation keeps an existing track on dim detections there.
+    TrackAssociator existing(defaultTrackerSettings().association);
+    const std::vector<Detection> bright{syntheticLed({200.0 + offset_px, 150.0}, 0.8)};
+    existing.update(stepAt(0.0, bright));
+    step.frame_time_s = 0.1;
+    existing.update(step);
+    QCOMPARE(existing.tracks().front().track.hits, tracked ? 2 : 1);
+  }
+
   void holdMotionWaitsInPlace() {
     TrackAssociator associator(defaultTrackerSettings().association);
     for (int i = 0; i < 5; ++i) {

@@ -420,6 +420,58 @@ class TestTracker final : public QObject {
     QVERIFY(driver.sawEvent("confirmed: persisted"));
   }
 
+  // Active search: a new LED where the pose predicts one joins after search_persistence_s, dim
+  // or not; elsewhere, or beside an LED already tracked there, it waits the full persistence.
+  void predictedLedJoinsWithoutTheFullWait_data() {
+    QTest::addColumn<bool>("predicted");
+    QTest::addColumn<double>("certainty");
+    QTest::addColumn<bool>("beside_a_tracked_led");
+    QTest::addColumn<bool>("joins_fast");
+    QTest::newRow("predicted") << true << 0.8 << false << true;
+    QTest::newRow("predicted, dim") << true << 0.05 << false << true;
+    QTest::newRow("not predicted") << false << 0.8 << false << false;
+    QTest::newRow("predicted where a tracked LED is") << true << 0.8 << true << false;
+  }
+  void predictedLedJoinsWithoutTheFullWait() {
+    QFETCH(bool, predicted);
+    QFETCH(double, certainty);
+    QFETCH(bool, beside_a_tracked_led);
+    QFETCH(bool, joins_fast);
+    TrackerDriver driver;
+    const auto leds = crossPattern({300.0, 200.0}, 20.0);
+    const std::vector<cv::Point2d> first_three(leds.begin(), leds.begin() + 3);
+    QVERIFY(driver.runToTracking(first_three));
+    // The newcomer: the fourth LED, or a second blob 4 px from a tracked one.
+    const cv::Point2d newcomer = beside_a_tracked_led ? first_three[0] + cv::Point2d(4.0, 0.0) : leds[3];
+    if (predicted) driver.expected_led_px = beside_a_tracked_led ? first_three : leds;
+    const double search_persistence_s = driver.tracker.settings().search_persistence_s;
+    QVERIFY(search_persistence_s < 0.5 * driver.tracker.settings().persistence_s);
+    std::size_t reported = 0;
+    const double start_s = driver.time_s;
+    while (driver.time_s - start_s < search_persistence_s + 2.5 * driver.frame_interval_s) {
+      auto detections = syntheticLeds(first_three);
+      detections.push_back(syntheticLed(newcomer, certainty));
+      const auto output = driver.step(detections);
+      QVERIFY(output.state == TrackerState::Tracking);
+      reported = output.tracks.size();
+    }
+    QCOMPARE(reported, joins_fast ? std::size_t{4} : std::size_t{3});
+    QCOMPARE(driver.sawEvent("where the pose predicts an LED"), joins_fast);
+  }
+
+  void predictedLedsGetWindows() {
+    TrackerDriver driver;
+    QVERIFY(driver.tracker.setParameters(parameters({{"full_scan_every_frames", std::int64_t{1000}}})).isOk());
+    const auto leds = crossPattern({300.0, 200.0}, 20.0);
+    QVERIFY(driver.runToTracking(leds));
+    const cv::Point2d far_led{600.0, 400.0};  // outside the tracked LEDs' group box
+    driver.expected_led_px = {far_led};
+    const auto output = driver.step(syntheticLeds(leds));
+    QVERIFY(!output.regions_of_interest.empty());
+    QVERIFY(std::any_of(output.regions_of_interest.begin(), output.regions_of_interest.end(),
+                        [&](const cv::Rect& r) { return r.contains(cv::Point(far_led)); }));
+  }
+
   // An LED whose detection jumps too far too fast is not followed there.
   void jumpRejected() {
     TrackerDriver driver;

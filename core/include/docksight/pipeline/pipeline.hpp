@@ -160,6 +160,9 @@ class Pipeline final {
   std::optional<double> manual_exposure_us_;
   std::optional<double> manual_gain_db_;
   std::optional<Pose> last_pose_;  // the last valid 6-DOF pose while tracking
+  // The last pose that may predict the LEDs for the active search, and its frame time.
+  std::optional<Pose> search_pose_;
+  double search_pose_time_s_ = 0.0;
   TrackerState last_state_ = TrackerState::Initializing;
   bool started_ = false;
 };

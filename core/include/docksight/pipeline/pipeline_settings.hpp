@@ -15,6 +15,12 @@ enum class PipelineMode { Tracking = 1, SingleFrame };
 struct PipelineSettings final {
   PipelineMode mode = PipelineMode::Tracking;
   double single_frame_min_certainty{};
+  // Active search (the tracker's search_* parameters say how a predicted LED is taken): which
+  // pose may predict the LEDs and which LEDs it predicts.
+  double search_pose_max_age_s{};
+  std::size_t search_min_leds{};
+  double search_hull_margin_m{};
+  double search_image_margin_px{};
 };
 
 const ParameterBinder<PipelineSettings>& pipelineParameterBinder();

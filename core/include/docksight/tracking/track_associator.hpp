@@ -45,7 +45,16 @@ struct AssociationStep final {
   bool allow_new_tracks = true;
   bool hold_motion = false;             // predict no motion (Lost: wait where they were)
   bool keep_confirmed = false;          // never drop confirmed tracks for misses (Lost)
+  // Active search: where the last pose puts the model's LEDs in this frame. A detection within
+  // expected_radius_px of one needs only expected_min_certainty to continue or start a track,
+  // so that a dim LED the pose says is there is not judged by the brightest LED's level.
+  const std::vector<cv::Point2d>* expected_px = nullptr;
+  double expected_radius_px = 0.0;
+  double expected_min_certainty = 0.0;
 };
+
+// True when `pixel` is within `radius_px` of one of `expected_px` (null or empty: false).
+bool nearExpected(const cv::Point2d& pixel, const std::vector<cv::Point2d>* expected_px, double radius_px);
 
 class TrackAssociator final {
  public:

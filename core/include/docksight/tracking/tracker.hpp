@@ -13,6 +13,10 @@
 //   motion consistent with the tracked LEDs (a distractor crossing the image is not), up to the
 //   UUV model's LED count; jumps outside the gates are rejected; exposure control runs on the
 //   largest tracked blob. No confirmed track seen for lost_after_s: Lost.
+//   Active search: within search_radius_px of where the last pose puts a model LED, a
+//   detection needs only search_min_certainty, a new track there is reported after
+//   search_persistence_s (the pose, not the group's motion, vouches for it), and the detectors
+//   are given a window there.
 // - Lost: the exposure rises gradually (within the source's limits and lost_max_exposure_factor);
 //   the last positions wait with a growing gate; confirmed tracks seen again for reacquire_s (or
 //   new ones confirmed as in Acquiring): Tracking; lost_timeout_s: Initializing.
@@ -46,6 +50,9 @@ struct TrackerInput final {
   std::optional<double> range_m;                      // latest pose range, when known
   std::size_t led_count = 5;                          // LEDs on the UUV model
   cv::Size image_size_px{};                           // clips the regions of interest; 0: unknown
+  // Active search: where the last pose puts the model's LEDs in this frame (those the pose
+  // says are clearly visible); empty when there is no recent pose. Used in Tracking only.
+  std::vector<cv::Point2d> expected_led_px;
 };
 
 struct TrackerOutput final {
@@ -101,6 +108,9 @@ class Tracker final {
   void associate(Step& step);
   void confirmTracks(Step& step);
   bool consistentWithGroup(const TrackedLed& candidate) const;
+  // True when `candidate` lies where the pose predicts an LED that no confirmed LED seen this
+  // frame covers.
+  bool atFreeExpectedPosition(const Step& step, const TrackedLed& candidate) const;
   std::size_t confirmedSeenFor(double now_s, double duration_s) const;
   void transition(Step& step, TrackerState next, const std::string& reason);
   void command(Step& step, double exposure_us);

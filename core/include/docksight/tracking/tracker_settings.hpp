@@ -39,6 +39,10 @@ struct TrackerSettings final {
   double group_margin_px{};
   double group_margin_fraction{};
   double lost_after_s{};
+  // Active search where the last pose puts the model's LEDs.
+  double search_radius_px{};
+  double search_min_certainty{};
+  double search_persistence_s{};
   // Lost.
   double reacquire_s{};
   double lost_timeout_s{};
