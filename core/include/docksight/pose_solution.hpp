@@ -2,6 +2,7 @@
 // What a pose solver or filter returns.
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,6 +48,13 @@ struct PoseEstimate final {
   Pose pose;
   Matrix6d covariance = Matrix6d::Identity();
   Vector6d velocity = Vector6d::Zero();  // per second
+  // This update's measurement failed the filter's consistency gate and did not move the
+  // estimate (a jump, an outlier): counted by the CSV writer and the tests.
+  bool measurement_rejected = false;
+  // The normalised innovation squared of this update's measurement against the prediction
+  // (chi-square with 6 degrees of freedom when the filter is consistent); NaN when no
+  // measurement was compared or the filter does not compute it.
+  double innovation_nis = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace docksight::core
