@@ -1,1 +1,2 @@
 # One folder per filters plugin.
+add_subdirectory(kalman)
