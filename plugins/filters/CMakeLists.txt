@@ -1,2 +1,3 @@
 # One folder per filters plugin.
 add_subdirectory(kalman)
+add_subdirectory(ewma)
