@@ -41,6 +41,9 @@ struct PoseMeasurement final {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
   core::Matrix6d covariance = core::Matrix6d::Identity();
+  // The solver found another pose that fits about as well (a three-LED P3P): worth comparing
+  // with a prediction, not worth starting from.
+  bool ambiguous = false;
 };
 
 struct Innovation final {

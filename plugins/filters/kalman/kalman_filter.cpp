@@ -86,7 +86,9 @@ core::PoseEstimate KalmanPoseFilter::update(std::int64_t timestamp_ns,
   // Time that runs back (a replay started over) means the history belongs to another run.
   if (state_ && timestamp_ns < last_update_ns_) reset();
   if (!state_) {
-    if (measurement) start(timestamp_ns, *measurement);
+    // An ambiguous pose may be the wrong one of two: the filter would then gate out the right
+    // poses that follow until it restarts. It waits for one the solver is sure of.
+    if (measurement && !measurement->ambiguous) start(timestamp_ns, *measurement);
     return estimateAt(timestamp_ns);
   }
 
@@ -96,6 +98,7 @@ core::PoseEstimate KalmanPoseFilter::update(std::int64_t timestamp_ns,
 
   // Coasted past max_coast_s: the prediction is too old to judge a pose by; start over.
   if (seconds(timestamp_ns - last_accepted_ns_) > settings_.max_coast_s) {
+    if (measurement->ambiguous) return estimateAt(timestamp_ns);  // not one to start from
     adapter_.clear();
     start(timestamp_ns, *measurement);
     return estimateAt(timestamp_ns);
@@ -103,6 +106,7 @@ core::PoseEstimate KalmanPoseFilter::update(std::int64_t timestamp_ns,
   const Innovation innovation = innovationOf(*state_, *measurement);
   if (!innovation.valid) {
     // A covariance that is no longer positive definite: nothing left to gate against.
+    if (measurement->ambiguous) return estimateAt(timestamp_ns);
     ++restarts_;
     start(timestamp_ns, *measurement);
     return estimateAt(timestamp_ns);
@@ -114,7 +118,7 @@ core::PoseEstimate KalmanPoseFilter::update(std::int64_t timestamp_ns,
     correct(*state_, innovation, *measurement);
     last_accepted_ns_ = timestamp_ns;
     consecutive_rejections_ = 0;
-  } else if (consecutive_rejections_ >= settings_.max_consecutive_rejections) {
+  } else if (consecutive_rejections_ >= settings_.max_consecutive_rejections && !measurement->ambiguous) {
     // One pose more than the allowed run of rejections disagrees with the prediction: the
     // target is where the poses say, not where the filter thought.
     ++restarts_;

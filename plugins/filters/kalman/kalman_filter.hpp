@@ -2,8 +2,9 @@
 // The "kalman" pose filter: the model of constant_velocity_model.hpp run over the frames, with
 // the decisions around it. A pose whose normalised innovation squared (NIS) exceeds the gate
 // is rejected and only predicted through; after max_consecutive_rejections in a row the filter
-// restarts from the newest pose. Without a pose it coasts, valid for max_coast_s. Options are
-// bound to the schema of metadata.json.
+// restarts from the newest pose. Without a pose it coasts, valid for max_coast_s. A pose the
+// solver flags ambiguous updates the filter when it passes the gate but never starts or
+// restarts it. Options are bound to the schema of metadata.json.
 #include <cstdint>
 #include <optional>
 

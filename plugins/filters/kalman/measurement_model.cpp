@@ -35,6 +35,7 @@ std::optional<PoseMeasurement> poseMeasurementOf(const core::PoseSolution& solut
   measurement.position_m = solution.pose.position_m;
   measurement.orientation = solution.pose.quaternion();
   measurement.covariance = solverCovariance(solution, options).value_or(fallbackCovariance(options));
+  measurement.ambiguous = solution.ambiguous;
   return measurement;
 }
 
