@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "docksight/units.hpp"
 
@@ -22,6 +23,12 @@ std::vector<std::string> ResultsCsvWriter::columns(const UuvModel& uuv) {
     names.push_back(led.id + "_u_px");
     names.push_back(led.id + "_v_px");
   }
+  // The filter's output and the solver's pose side by side: the pose columns above hold the
+  // best of the two, so without these a filtered run could not be compared with its input.
+  for (const char* name : {"filt_valid", "filt_x_m", "filt_y_m", "filt_z_m", "filt_roll_deg", "filt_pitch_deg",
+                           "filt_yaw_deg", "filt_rejected", "filt_nis", "meas_x_m", "meas_y_m", "meas_z_m",
+                           "meas_roll_deg", "meas_pitch_deg", "meas_yaw_deg"})
+    names.emplace_back(name);
   return names;
 }
 
@@ -51,6 +58,16 @@ std::vector<std::string> identificationFields(const std::vector<LedIdentity>& id
     ambiguous = ambiguous || identity.ambiguous;
   }
   return {methods, formatNumber(confidence, 3), ambiguous ? "1" : "0"};
+}
+
+// A pose as six fields (position m, angles deg), all nan without one.
+std::vector<std::string> poseFields(const std::optional<Pose>& pose) {
+  constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<std::string> fields;
+  for (int axis = 0; axis < 3; ++axis) fields.push_back(formatNumber(pose ? pose->position_m[axis] : kNan, 4));
+  for (double angle : {pose ? pose->roll_rad : kNan, pose ? pose->pitch_rad : kNan, pose ? pose->yaw_rad : kNan})
+    fields.push_back(formatNumber(radToDeg(angle), 3));
+  return fields;
 }
 
 }  // namespace
@@ -115,6 +132,14 @@ Status ResultsCsvWriter::write(const FrameResult& result) {
     led_pixels[2 * identity.led_index + 1] = number(detection.centroid_px.y, 3);
   }
   for (auto& field : led_pixels) row.push_back(std::move(field));
+  const bool filtered = result.estimate && result.estimate->valid;
+  row.push_back(filtered ? "1" : "0");
+  for (auto& field : poseFields(filtered ? std::optional<Pose>(result.estimate->pose) : std::nullopt))
+    row.push_back(std::move(field));
+  row.push_back(result.estimate && result.estimate->measurement_rejected ? "1" : "0");
+  row.push_back(number(result.estimate ? result.estimate->innovation_nis : kNan, 3));
+  const bool measured = m && m->valid && !m->homing_only;
+  for (auto& field : poseFields(measured ? std::optional<Pose>(m->pose) : std::nullopt)) row.push_back(std::move(field));
   return csv_->writeRow(row);
 }
 

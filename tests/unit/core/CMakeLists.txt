@@ -6,6 +6,7 @@ docksight_add_qtest(tst_model_files SOURCES tst_model_files.cpp)
 docksight_add_qtest(tst_sequence SOURCES tst_sequence.cpp)
 docksight_add_qtest(tst_config SOURCES tst_config.cpp)
 docksight_add_qtest(tst_output_file SOURCES tst_output_file.cpp)
+docksight_add_qtest(tst_results_csv SOURCES tst_results_csv.cpp)
 docksight_add_qtest(tst_plugin_registry SOURCES tst_plugin_registry.cpp)
 target_compile_definitions(tst_plugin_registry PRIVATE
   DOCKSIGHT_FIXTURE_PLUGIN_DIR="${DOCKSIGHT_FIXTURE_PLUGIN_DIR}")
