@@ -1,3 +1,4 @@
 add_subdirectory(simulator)
 add_subdirectory(detection)
 add_subdirectory(pose)
+add_subdirectory(filters)
