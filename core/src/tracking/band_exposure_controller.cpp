@@ -24,6 +24,8 @@ void BandExposureController::reset() {
   last_log_exposure_.reset();
   last_direction_ = 0;
   last_command_time_s_ = 0.0;
+  grew_at_log_exposure_.reset();
+  grew_area_px_ = 0.0;
 }
 
 std::optional<double> BandExposureController::update(const ExposureMeasurement& measurement,
@@ -44,6 +46,8 @@ std::optional<double> BandExposureController::update(const ExposureMeasurement& 
       last_log_exposure_.reset();
       last_direction_ = 0;
     }
+    // Growth is judged on the new LED's own area from here; where the exposure last helped stays.
+    grew_area_px_ = area;
     last_track_id_ = measurement.blob_track_id;
   }
 
@@ -58,6 +62,11 @@ std::optional<double> BandExposureController::update(const ExposureMeasurement& 
   }
   last_area_px_ = area;
   last_log_exposure_ = log_exposure;
+  // Growth is judged against a tenth more area than last time it grew (pixel noise aside).
+  if (!grew_at_log_exposure_ || area > 1.1 * grew_area_px_ || log_exposure < *grew_at_log_exposure_) {
+    grew_at_log_exposure_ = log_exposure;
+    grew_area_px_ = area;
+  }
   const double guess = 1.0 / std::max(settings_.prior_log_contrast, 1e-3);
   const double elasticity = std::clamp(elasticity_ > 0.0 ? elasticity_ : guess, kMinElasticity, kMaxElasticity);
   const double slope = elasticity * area_scale;  // d area / d ln(exposure) here
@@ -83,6 +92,16 @@ std::optional<double> BandExposureController::update(const ExposureMeasurement& 
     step = -std::log(std::max(settings_.nudge_ratio, 1.0));
   } else if (measurement.peak_fraction < settings_.min_peak_fraction && area <= centre) {
     step = std::log(std::max(settings_.nudge_ratio, 1.0));
+  }
+  // A saturated blob has all the light it needs: a small one is a fragment of an overexposed
+  // glow (the detector's threshold rides up to full scale), and raising the exposure would only
+  // shrink it further.
+  if (step > 0.0 && measurement.saturated_fraction > settings_.max_saturated_fraction)
+    step = -std::log(std::max(settings_.nudge_ratio, 1.0));
+  if (step > 0.0 && grew_at_log_exposure_) {
+    const double headroom = *grew_at_log_exposure_ + std::log(std::max(settings_.max_unanswered_raise_ratio, 1.0)) -
+                            log_exposure;
+    step = std::min(step, std::max(headroom, 0.0));
   }
   if (step == 0.0) return std::nullopt;
 

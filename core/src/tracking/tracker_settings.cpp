@@ -139,6 +139,9 @@ const ParameterBinder<TrackerSettings>& trackerParameterBinder() {
                     "band controller: below this peak (fraction of full scale) it nudges up"),
       Declare::real("band_nudge_ratio", {&TrackerSettings::band, &BandExposureSettings::nudge_ratio}, 1.1, 1.0, 10.0, "",
                     "band controller: size of a nudge"),
+      Declare::real("band_max_unanswered_raise_ratio", {&TrackerSettings::band, &BandExposureSettings::max_unanswered_raise_ratio}, 4.0, 1.0, 1.0e6, "",
+                    "band: the exposure is raised at most this factor above the exposure at which the watched blob last grew "
+                    "(a clipped glow or a glint does not grow; chasing it would run the exposure away)"),
   });
   return binder;
 }

@@ -158,6 +158,44 @@ class TestBandExposureController final : public QObject {
     QCOMPARE(direction, expected_direction);
   }
 
+  // A blob that does not grow as the exposure rises is not one exposure helps: a saturated
+  // fragment of an overexposed glow, or a glint. The controller never raises on a saturated
+  // blob, and stops raising max_unanswered_raise_ratio above where the blob last grew.
+  void unansweredRaisesStop_data() {
+    QTest::addColumn<double>("saturated_fraction");
+    QTest::addColumn<bool>("lowers");
+    QTest::newRow("saturated fragment: lowered") << 1.0 << true;
+    QTest::newRow("unsaturated, not growing: raises stop") << 0.3 << false;
+  }
+  void unansweredRaisesStop() {
+    QFETCH(double, saturated_fraction);
+    QFETCH(bool, lowers);
+    const BandExposureSettings settings = defaultTrackerSettings().band;
+    BandExposureController controller(settings);
+    const ExposureLimits limits{1.0, 1.0e7};
+    double exposure_us = 500.0;
+    double highest_us = exposure_us;
+    for (int i = 0; i < 40; ++i) {
+      ExposureMeasurement m;
+      m.frame_time_s = 0.1 * i;
+      m.applied_exposure_us = exposure_us;
+      m.has_blob = true;
+      m.blob_track_id = 1;
+      m.blob_area_px = 12.0;  // far below the band, whatever the exposure
+      m.peak_fraction = 1.0;
+      m.saturated_fraction = saturated_fraction;
+      if (const auto command = controller.update(m, limits)) exposure_us = *command;
+      highest_us = std::max(highest_us, exposure_us);
+    }
+    if (lowers) {
+      QVERIFY(exposure_us < 500.0);
+      QCOMPARE(highest_us, 500.0);
+    } else {
+      QVERIFY(highest_us <= 500.0 * settings.max_unanswered_raise_ratio * (1.0 + 1e-9));
+      QVERIFY(highest_us > 500.0);  // it did try
+    }
+  }
+
   void noQuickReversal() {
     BandExposureSettings settings = defaultTrackerSettings().band;
     settings.reverse_hold_s = 1.0;

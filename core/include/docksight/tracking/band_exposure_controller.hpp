@@ -28,6 +28,7 @@ struct BandExposureSettings final {
   double max_saturated_fraction{};     // above: nudge down
   double min_peak_fraction{};          // below: nudge up
   double nudge_ratio{};                // size of a nudge
+  double max_unanswered_raise_ratio{}; // raises stop this far above where the blob last grew
 
   bool operator==(const BandExposureSettings&) const = default;
 };
@@ -55,6 +56,10 @@ class BandExposureController final : public ExposureController {
   std::optional<double> last_log_exposure_;
   int last_direction_ = 0;  // +1 up, -1 down, 0 none yet
   double last_command_time_s_ = 0.0;
+  // Where the watched blob last grew (ln exposure, area): a blob that stops growing as the
+  // exposure rises is one exposure cannot help.
+  std::optional<double> grew_at_log_exposure_;
+  double grew_area_px_ = 0.0;
 };
 
 }  // namespace docksight::core
