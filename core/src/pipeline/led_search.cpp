@@ -9,7 +9,7 @@ std::vector<cv::Point2d> expectedLedPixels(const Pose& pose, const UuvModel& uuv
   std::vector<cv::Point2d> pixels;
   if (!pose.isFinite()) return pixels;
   pixels.reserve(uuv.leds.size());
-  const Eigen::Vector3d camera_in_body_m = pose.rotation().transpose() * (-pose.position_m);
+  const Eigen::Vector3d camera_in_body_m = cameraInBody_m(pose);
   for (const Led& led : uuv.leds) {
     const PredictedLed predicted = predictLed(pose, led, uuv.hull, camera, camera_in_body_m, hull_margin_m,
                                               image_margin_px);

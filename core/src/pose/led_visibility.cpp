@@ -13,6 +13,8 @@ constexpr double kLedStandoff_m = 0.01;
 
 }  // namespace
 
+Eigen::Vector3d cameraInBody_m(const Pose& pose) { return pose.rotation().transpose() * (-pose.position_m); }
+
 bool segmentMeetsCylinder(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double radius_m,
                           double half_length_m) {
   if (!(radius_m > 0.0) || !(half_length_m > 0.0)) return false;

@@ -14,6 +14,13 @@ bool usable(const Detection& detection) {
 
 double distance(const cv::Point2d& a, const cv::Point2d& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
+// True when `pixel` is within `radius_px` of one of `expected_px` (null or empty: false).
+bool nearExpected(const cv::Point2d& pixel, const std::vector<cv::Point2d>* expected_px, double radius_px) {
+  if (expected_px == nullptr || radius_px <= 0.0) return false;
+  return std::any_of(expected_px->begin(), expected_px->end(),
+                     [&](const cv::Point2d& expected) { return distance(pixel, expected) <= radius_px; });
+}
+
 struct Candidate final {
   std::size_t track = 0;
   std::size_t detection = 0;
@@ -41,12 +48,6 @@ std::size_t TrackAssociator::confirmedCount() const {
 void TrackAssociator::clear() {
   tracks_.clear();
   // Ids stay unique within a run: next_id_ is not rewound.
-}
-
-bool nearExpected(const cv::Point2d& pixel, const std::vector<cv::Point2d>* expected_px, double radius_px) {
-  if (expected_px == nullptr || radius_px <= 0.0) return false;
-  return std::any_of(expected_px->begin(), expected_px->end(),
-                     [&](const cv::Point2d& expected) { return distance(pixel, expected) <= radius_px; });
 }
 
 void TrackAssociator::update(const AssociationStep& step) {

@@ -422,15 +422,14 @@ void Tracker::confirmTracks(Step& step) {
 
 bool Tracker::atFreeExpectedPosition(const Step& step, const TrackedLed& candidate) const {
   const double radius_px = settings_.search_radius_px;
+  if (radius_px <= 0.0) return false;
   for (const auto& expected : step.input.expected_led_px) {
-    if (radius_px <= 0.0 ||
-        std::hypot(candidate.last_measured_px.x - expected.x, candidate.last_measured_px.y - expected.y) > radius_px)
-      continue;
+    if (distance(candidate.last_measured_px, expected) > radius_px) continue;
     // Taken when a confirmed LED seen this frame is already there (a second blob beside a
     // tracked LED is a fragment or a reflection, not another LED).
     const bool taken = std::any_of(associator_.tracks().begin(), associator_.tracks().end(), [&](const TrackedLed& led) {
       return led.track.confirmed && led.track.consecutive_misses == 0 &&
-             std::hypot(led.track.position_px.x - expected.x, led.track.position_px.y - expected.y) <= radius_px;
+             distance(led.track.position_px, expected) <= radius_px;
     });
     if (!taken) return true;
   }

@@ -62,7 +62,7 @@ class HypothesisScorer final {
     h.led_of_detection.fill(kNoLed);
     const std::size_t n = uuv_.leds.size();
     const std::size_t m = pixels_.size();
-    const Eigen::Vector3d camera_in_body = pose.rotation().transpose() * (-pose.position_m);
+    const Eigen::Vector3d camera_in_body = cameraInBody_m(pose);
     std::array<PredictedLed, kMaxLeds> predicted;
     double extent_px = 0.0;
     for (std::size_t j = 0; j < n; ++j) {

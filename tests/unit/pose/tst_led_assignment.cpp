@@ -38,7 +38,7 @@ namespace {
 // image), as the truth the identification is scored against.
 std::vector<std::size_t> visibleLeds(const core::CameraModel& camera, const core::UuvModel& uuv, const core::Pose& pose) {
   std::vector<std::size_t> seen;
-  const Eigen::Vector3d camera_in_body = pose.rotation().transpose() * (-pose.position_m);
+  const Eigen::Vector3d camera_in_body = core::cameraInBody_m(pose);
   for (std::size_t j = 0; j < uuv.leds.size(); ++j) {
     const auto p = core::predictLed(pose, uuv.leds[j], uuv.hull, camera, camera_in_body, 0.0, 0.0);
     if (p.visibility != core::LedVisibility::Hidden) seen.push_back(j);
@@ -277,7 +277,7 @@ void TestLedAssignment::hullHidesFarFin() {
   const core::CameraModel camera = test::pinholeCamera();
   const core::UuvModel uuv = fiveLedUuv();
   const core::Pose pose = makePose(6.0, 0.0, 0.0, 0.0, 0.0, 180.0 + yaw_off_deg);
-  const Eigen::Vector3d camera_in_body = pose.rotation().transpose() * (-pose.position_m);
+  const Eigen::Vector3d camera_in_body = core::cameraInBody_m(pose);
   const auto p = core::predictLed(pose, uuv.leds[*uuv.indexOf("fin_port")], uuv.hull, camera, camera_in_body, 0.02, 3.0);
   const auto s =
       core::predictLed(pose, uuv.leds[*uuv.indexOf("fin_starboard")], uuv.hull, camera, camera_in_body, 0.02, 3.0);

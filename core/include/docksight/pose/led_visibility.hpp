@@ -24,6 +24,9 @@ struct PredictedLed final {
   std::optional<Eigen::Vector2d> pixel;  // empty when the LED does not project
 };
 
+// Where the camera (the origin of camera axes) lies in the UUV's body axes, for predictLed.
+Eigen::Vector3d cameraInBody_m(const Pose& pose);
+
 // `margin_m`: the line of sight passing within this distance of the hull surface gives
 // Uncertain; `image_margin_px` the same for the image border.
 PredictedLed predictLed(const Pose& pose, const Led& led, const Hull& hull, const CameraModel& camera,

@@ -53,9 +53,6 @@ struct AssociationStep final {
   double expected_min_certainty = 0.0;
 };
 
-// True when `pixel` is within `radius_px` of one of `expected_px` (null or empty: false).
-bool nearExpected(const cv::Point2d& pixel, const std::vector<cv::Point2d>* expected_px, double radius_px);
-
 class TrackAssociator final {
  public:
   explicit TrackAssociator(AssociationSettings settings) : settings_(settings) {}
