@@ -6,8 +6,8 @@ std::vector<std::string> DetectionsCsvWriter::columnNames() {
   return {"frame", "x_px", "y_px", "area_px", "peak", "certainty", "detectors", "led_id"};
 }
 
-Result<std::unique_ptr<DetectionsCsvWriter>> DetectionsCsvWriter::create(const std::string& path) {
-  auto csv = CsvWriter::create(path, columnNames());
+Result<std::unique_ptr<DetectionsCsvWriter>> DetectionsCsvWriter::create(const std::string& path, OutputMode mode) {
+  auto csv = CsvWriter::create(path, columnNames(), mode);
   if (!csv) return Status::error("detections CSV: " + csv.error());
   return std::unique_ptr<DetectionsCsvWriter>(new DetectionsCsvWriter(std::move(csv.value())));
 }

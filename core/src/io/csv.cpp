@@ -8,13 +8,16 @@
 
 namespace docksight::core {
 
-Result<std::unique_ptr<CsvWriter>> CsvWriter::create(const std::string& path, std::vector<std::string> columns) {
-  auto file = OutputFile::create(path);
+Result<std::unique_ptr<CsvWriter>> CsvWriter::create(const std::string& path, std::vector<std::string> columns,
+                                                     OutputMode mode) {
+  auto file = OutputFile::create(path, mode);
   if (!file) return file.status();
   std::unique_ptr<CsvWriter> writer(new CsvWriter());
   writer->file_ = std::move(file).value();
   writer->columns_ = std::move(columns);
   if (auto s = writer->writeRow(writer->columns_); !s) return s;
+  if (mode == OutputMode::Streaming)
+    if (auto s = writer->flush(); !s) return s;
   return writer;
 }
 

@@ -32,8 +32,9 @@ std::vector<std::string> ResultsCsvWriter::columns(const UuvModel& uuv) {
   return names;
 }
 
-Result<std::unique_ptr<ResultsCsvWriter>> ResultsCsvWriter::create(const std::string& path, const UuvModel& uuv) {
-  auto csv = CsvWriter::create(path, columns(uuv));
+Result<std::unique_ptr<ResultsCsvWriter>> ResultsCsvWriter::create(const std::string& path, const UuvModel& uuv,
+                                                                   OutputMode mode) {
+  auto csv = CsvWriter::create(path, columns(uuv), mode);
   if (!csv) return csv.status();
   std::unique_ptr<ResultsCsvWriter> writer(new ResultsCsvWriter());
   writer->csv_ = std::move(csv).value();

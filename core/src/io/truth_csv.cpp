@@ -29,8 +29,9 @@ std::optional<double> parseCsvNumber(const std::string& text) {
   return value;
 }
 
-Result<std::unique_ptr<TruthCsvWriter>> TruthCsvWriter::create(const std::string& path, const UuvModel& uuv) {
-  auto csv = CsvWriter::create(path, truthColumns(uuv));
+Result<std::unique_ptr<TruthCsvWriter>> TruthCsvWriter::create(const std::string& path, const UuvModel& uuv,
+                                                               OutputMode mode) {
+  auto csv = CsvWriter::create(path, truthColumns(uuv), mode);
   if (!csv) return csv.status();
   std::unique_ptr<TruthCsvWriter> writer(new TruthCsvWriter());
   writer->csv_ = std::move(csv).value();

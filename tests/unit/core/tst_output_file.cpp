@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 
 #include "docksight/io/output_file.hpp"
+#include "file_size_limit.hpp"
 
 using namespace docksight::core;
 
@@ -105,6 +106,57 @@ class TestOutputFile final : public QObject {
     const auto file = OutputFile::create(path.toStdString());
     QVERIFY(!file);
     QVERIFY2(QString::fromStdString(file.error()).contains(reason), file.error().c_str());
+  }
+
+  // A recording's files: every flush is in the file at once and stays there, whatever follows.
+  void streamingKeepsWhatEachFlushHandedOver() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("frames.csv");
+    {
+      auto file = OutputFile::create(path.toStdString(), OutputMode::Streaming);
+      QVERIFY2(file, file.isOk() ? "" : file.error().c_str());
+      QVERIFY(file.value()->write("row 1\n"));
+      QCOMPARE(contents(path), QByteArray());  // written, not flushed
+      QVERIFY(file.value()->flush());
+      QCOMPARE(contents(path), QByteArray("row 1\n"));
+      QCOMPARE(file.value()->bytesFlushed(), std::uint64_t{6});
+      QVERIFY(file.value()->write("row 2 (never flushed)\n"));
+      QCOMPARE(hiddenPartials(dir), 0);  // in place, no temporary file
+    }  // dropped as a crash would drop it
+    QCOMPARE(contents(path), QByteArray("row 1\n"));
+  }
+
+  void streamingNeverOverwrites() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("results.csv");
+    QFile old(path);
+    QVERIFY(old.open(QIODevice::WriteOnly));
+    old.write("earlier recording\n");
+    old.close();
+    const auto file = OutputFile::create(path.toStdString(), OutputMode::Streaming);
+    QVERIFY(!file);
+    QVERIFY2(QString::fromStdString(file.error()).contains("never overwritten"), file.error().c_str());
+    QCOMPARE(contents(path), QByteArray("earlier recording\n"));
+  }
+
+  // A flush the disk cannot take whole leaves no part of itself: the file is cut back.
+  void streamingFlushThatFailsLeavesNoPartialRow() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("results.csv");
+    auto file = OutputFile::create(path.toStdString(), OutputMode::Streaming);
+    QVERIFY(file);
+    QVERIFY(file.value()->write("header\n"));
+    QVERIFY(file.value()->flush());
+    {
+      FileSizeLimit full(10);
+      QVERIFY(full.active());
+      QVERIFY(file.value()->write("a row longer than the space left\n"));
+      const Status flushed = file.value()->flush();
+      QVERIFY(!flushed);
+      QVERIFY2(QString::fromStdString(flushed.message()).contains(path), flushed.message().c_str());
+    }
+    QCOMPARE(contents(path), QByteArray("header\n"));
+    QVERIFY(!file.value()->write("later\n"));  // the file stays failed
   }
 
   void sameFileSeesThroughNames() {

@@ -20,7 +20,8 @@ namespace docksight::core {
 class DetectionsCsvWriter final {
  public:
   static std::vector<std::string> columnNames();
-  static Result<std::unique_ptr<DetectionsCsvWriter>> create(const std::string& path);
+  static Result<std::unique_ptr<DetectionsCsvWriter>> create(const std::string& path,
+                                                             OutputMode mode = OutputMode::WholeAtEnd);
 
   // The fused detections of `result`; led ids from its identities looked up in `uuv`.
   Status write(const FrameResult& result, const UuvModel& uuv);
@@ -28,6 +29,7 @@ class DetectionsCsvWriter final {
   Status write(std::uint64_t frame, const std::vector<Detection>& detections,
                const std::vector<std::string>& led_ids);
   Status flush();
+  std::uint64_t bytesFlushed() const { return csv_->bytesFlushed(); }
   // The file appears, whole, at its name (see CsvWriter).
   Status finish();
 

@@ -1,6 +1,7 @@
 #pragma once
 // Minimal CSV: comma separated, a header row, no quoting needed for DockSight's own files
 // (fields never contain commas; text fields with commas are refused on writing).
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,7 +17,9 @@ namespace docksight::core {
 // before that (an error part-way) leaves an existing file as it was.
 class CsvWriter final {
  public:
-  static Result<std::unique_ptr<CsvWriter>> create(const std::string& path, std::vector<std::string> columns);
+  // OutputMode::Streaming (recordings): the header and each flushed row are in the file for good.
+  static Result<std::unique_ptr<CsvWriter>> create(const std::string& path, std::vector<std::string> columns,
+                                                   OutputMode mode = OutputMode::WholeAtEnd);
   // One row, in column order; values must not contain commas or newlines. A row is written
   // whole or not at all.
   Status writeRow(const std::vector<std::string>& values);
@@ -24,6 +27,7 @@ class CsvWriter final {
   // Every row written is in the file at its name; no row may follow.
   Status finish();
   const std::vector<std::string>& columns() const { return columns_; }
+  std::uint64_t bytesFlushed() const { return file_->bytesFlushed(); }
 
  private:
   CsvWriter() = default;

@@ -17,9 +17,11 @@ namespace docksight::core {
 class ResultsCsvWriter final {
  public:
   // `uuv` names the per-LED columns.
-  static Result<std::unique_ptr<ResultsCsvWriter>> create(const std::string& path, const UuvModel& uuv);
+  static Result<std::unique_ptr<ResultsCsvWriter>> create(const std::string& path, const UuvModel& uuv,
+                                                          OutputMode mode = OutputMode::WholeAtEnd);
   Status write(const FrameResult& result);
   Status flush() { return csv_->flush(); }
+  std::uint64_t bytesFlushed() const { return csv_->bytesFlushed(); }
   // The file appears, whole, at its name (see CsvWriter).
   Status finish() { return csv_->finish(); }
   static std::vector<std::string> columns(const UuvModel& uuv);
