@@ -17,6 +17,9 @@ add_library(docksight_core SHARED
   src/io/json_file.cpp
   src/io/model_files.cpp
   src/io/output_file.cpp
+  src/io/recording_description.cpp
+  src/io/recording_writer.cpp
+  src/io/results_comparison.cpp
   src/io/sequence.cpp
   src/io/truth_csv.cpp
   src/io/results_csv.cpp
@@ -44,6 +47,7 @@ target_link_libraries(docksight_core PUBLIC
 target_compile_definitions(docksight_core
   PRIVATE DOCKSIGHT_SOURCE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
           DOCKSIGHT_PLUGIN_SUBDIR="${DOCKSIGHT_PLUGIN_SUBDIR}"
+          DOCKSIGHT_VERSION="${PROJECT_VERSION}"
   PUBLIC QT_NO_KEYWORDS)
 docksight_set_warnings(docksight_core)
 set_target_properties(docksight_core PROPERTIES OUTPUT_NAME docksight_core)

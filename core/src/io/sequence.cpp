@@ -1,6 +1,7 @@
 #include "docksight/io/sequence.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -138,7 +139,7 @@ bool isSequenceFile(const std::string& directory, const std::string& path) {
 Result<std::vector<SequenceFrameInfo>> framesFromCsv(const CsvTable& table, const std::string& context) {
   const int frame_col = table.columnIndex("frame"), time_col = table.columnIndex("timestamp_s"),
             exposure_col = table.columnIndex("exposure_us"), gain_col = table.columnIndex("gain_db"),
-            bits_col = table.columnIndex("significant_bits");
+            bits_col = table.columnIndex("significant_bits"), ns_col = table.columnIndex("timestamp_ns");
   for (auto [name, col] : {std::pair{"frame", frame_col}, {"timestamp_s", time_col}, {"exposure_us", exposure_col},
                            {"gain_db", gain_col}})
     if (col < 0) return Status::error(context + ": missing column '" + std::string(name) + "'");
@@ -175,6 +176,18 @@ Result<std::vector<SequenceFrameInfo>> framesFromCsv(const CsvTable& table, cons
       if (!bits || *bits < 1 || *bits > 16 || std::floor(*bits) != *bits)
         return Status::error(context + ": row " + std::to_string(r + 1) + ": 'significant_bits' must be 1..16");
       info.significant_bits = static_cast<int>(*bits);
+    }
+    if (ns_col >= 0) {
+      const std::string& text = row[static_cast<std::size_t>(ns_col)];
+      std::int64_t ns = 0;
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), ns);
+      if (error != std::errc() || end != text.data() + text.size() || ns < 0)
+        return Status::error(row_name + ": 'timestamp_ns' must be a whole number of nanoseconds");
+      if (std::fabs(static_cast<double>(ns) * 1e-9 - info.timestamp_s) > 1e-3 * std::max(1.0, info.timestamp_s) + 1e-6)
+        return Status::error(row_name + ": 'timestamp_ns' and 'timestamp_s' disagree");
+      if (!frames.empty() && frames.back().timestamp_ns && ns < *frames.back().timestamp_ns)
+        return Status::error(row_name + ": 'timestamp_ns' goes back in time");
+      info.timestamp_ns = ns;
     }
     if (!frames.empty() && info.frame <= frames.back().frame)
       return Status::error(context + ": row " + std::to_string(r + 1) + ": frame numbers must increase");
@@ -286,7 +299,7 @@ Result<FramePtr> SequenceReader::read(std::size_t index) const {
   auto frame = std::make_shared<Frame>();
   frame->image = image;
   frame->sequence = info.frame;
-  frame->timestamp_ns = static_cast<std::int64_t>(std::llround(info.timestamp_s * 1e9));
+  frame->timestamp_ns = info.timestamp_ns ? *info.timestamp_ns : static_cast<std::int64_t>(std::llround(info.timestamp_s * 1e9));
   frame->exposure_us = info.exposure_us;
   frame->gain_db = info.gain_db;
   frame->camera_id = directory_;

@@ -11,3 +11,5 @@ docksight_add_qtest(tst_plugin_registry SOURCES tst_plugin_registry.cpp)
 target_compile_definitions(tst_plugin_registry PRIVATE
   DOCKSIGHT_FIXTURE_PLUGIN_DIR="${DOCKSIGHT_FIXTURE_PLUGIN_DIR}")
 add_dependencies(tst_plugin_registry docksight_fixture_plugins)
+docksight_add_qtest(tst_recording_writer SOURCES tst_recording_writer.cpp)
+docksight_add_qtest(tst_results_comparison SOURCES tst_results_comparison.cpp)

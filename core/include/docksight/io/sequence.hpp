@@ -1,6 +1,7 @@
 #pragma once
 // A sequence directory: camera.json, uuv.json, frames/000000.png ..., frames.csv
-// (frame, timestamp_s, exposure_us, gain_db, and optionally significant_bits) and optional
+// (frame, timestamp_s, exposure_us, gain_db, and optionally significant_bits and timestamp_ns,
+// the exact source clock a recording keeps; when present it is the frame's time) and optional
 // truth.csv. Written by the simulator
 // and the CLI, read by the sequence source and `docksight-cli process/eval`.
 #include <memory>
@@ -57,6 +58,7 @@ inline constexpr double kMaxGain_db = 100.0;
 struct SequenceFrameInfo final {
   std::uint64_t frame = 0;
   double timestamp_s = 0.0;
+  std::optional<std::int64_t> timestamp_ns;  // exact, when frames.csv has the column
   double exposure_us = 0.0;
   double gain_db = 0.0;
   int significant_bits = 0;  // 0: the PNG's own depth (8 or 16)
@@ -102,9 +104,11 @@ class SequenceReader final {
 // per LED <id>_visible, <id>_u_px, <id>_v_px.
 class TruthCsvWriter final {
  public:
-  static Result<std::unique_ptr<TruthCsvWriter>> create(const std::string& path, const UuvModel& uuv);
+  static Result<std::unique_ptr<TruthCsvWriter>> create(const std::string& path, const UuvModel& uuv,
+                                                        OutputMode mode = OutputMode::WholeAtEnd);
   Status write(std::uint64_t frame, const GroundTruth& truth);
   Status flush();
+  std::uint64_t bytesFlushed() const { return csv_->bytesFlushed(); }
   // The file appears, whole, at its name (see CsvWriter).
   Status finish();
 
