@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <thread>
 
+#include "docksight/io/recording_description.hpp"
 #include "plugin_metadata.hpp"
 
 namespace docksight::plugins::sequence {
@@ -16,7 +17,8 @@ const core::ParameterBinder<SequenceSettings>& sequenceParameterBinder() {
                                                 {"real_time", &S::real_time},
                                                 {"max_gap_s", &S::max_gap_s},
                                                 {"loop", &S::loop},
-                                                {"start_frame", &S::start_frame}});
+                                                {"start_frame", &S::start_frame},
+                                                {"exposure_commands", &S::exposure_commands}});
   return binder;
 }
 
@@ -38,6 +40,9 @@ Status SequenceSource::open() {
   if (settings_.path.empty()) return Status::error("no sequence directory given (parameter 'path')");
   auto reader = core::SequenceReader::open(settings_.path);
   if (!reader) return reader.status();
+  auto recorded = core::recordedCapabilities(settings_.path);
+  if (!recorded) return recorded.status();
+  recorded_ = recorded.value();
   reader_ = std::move(reader).value();
   if (reader_->frameCount() == 0) {
     reader_.reset();
@@ -68,6 +73,7 @@ Status SequenceSource::stop() {
 void SequenceSource::close() {
   running_ = false;
   reader_.reset();
+  recorded_.reset();
 }
 
 core::Result<core::FramePtr> SequenceSource::grab() {
@@ -107,6 +113,14 @@ core::SourceCapabilities SequenceSource::capabilities() const {
   capabilities.exposure_control = false;
   capabilities.gain_control = false;
   capabilities.ground_truth = reader_ && reader_->hasTruth();
+  if (acceptsRecordedCommands()) {
+    capabilities.exposure_control = recorded_->exposure_control;
+    capabilities.gain_control = recorded_->gain_control;
+    capabilities.exposure_min_us = recorded_->exposure_min_us;
+    capabilities.exposure_max_us = recorded_->exposure_max_us;
+    capabilities.gain_min_db = recorded_->gain_min_db;
+    capabilities.gain_max_db = recorded_->gain_max_db;
+  }
   if (reader_ && reader_->frameCount() > 1) {
     const auto& frames = reader_->frames();
     const double span_s = frames.back().timestamp_s - frames.front().timestamp_s;
@@ -115,11 +129,20 @@ core::SourceCapabilities SequenceSource::capabilities() const {
   return capabilities;
 }
 
+bool SequenceSource::acceptsRecordedCommands() const {
+  return recorded_.has_value() && settings_.exposure_commands == "as_recorded";
+}
+
+// Accepted, not applied: the next frame carries the exposure the live run's command gave it.
 Status SequenceSource::setExposure(double) {
+  if (acceptsRecordedCommands() && recorded_->exposure_control) return Status::ok();
   return Status::error("a recorded sequence cannot change its exposure");
 }
 
-Status SequenceSource::setGain(double) { return Status::error("a recorded sequence cannot change its gain"); }
+Status SequenceSource::setGain(double) {
+  if (acceptsRecordedCommands() && recorded_->gain_control) return Status::ok();
+  return Status::error("a recorded sequence cannot change its gain");
+}
 
 core::CameraModel SequenceSource::cameraModel() const { return reader_ ? reader_->camera() : core::CameraModel{}; }
 

@@ -19,6 +19,7 @@ struct SequenceSettings final {
   double max_gap_s{};
   bool loop{};
   std::size_t start_frame{};
+  std::string exposure_commands;
 };
 
 const core::ParameterBinder<SequenceSettings>& sequenceParameterBinder();
@@ -42,8 +43,12 @@ class SequenceSource final : public core::FrameSource {
   std::optional<core::UuvModel> uuvModel() const override;
 
  private:
+  bool acceptsRecordedCommands() const;
+
   SequenceSettings settings_;
   std::unique_ptr<core::SequenceReader> reader_;
+  // What the recorded camera could do, from recording.json; none for other sequences.
+  std::optional<core::SourceCapabilities> recorded_;
   std::size_t next_index_ = 0;
   bool running_ = false;
   double last_exposure_us_ = 0.0;
