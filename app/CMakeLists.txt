@@ -8,6 +8,8 @@ add_executable(docksight-cli
   cli/command_simulate.cpp
   cli/command_process.cpp
   cli/command_eval.cpp
+  cli/command_record.cpp
+  cli/command_compare.cpp
   cli/output_paths.cpp
   cli/output_paths.hpp)
 target_link_libraries(docksight-cli PRIVATE docksight::core)

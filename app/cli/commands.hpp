@@ -9,5 +9,7 @@ int runPluginsCommand(const QStringList& arguments);
 int runSimulateCommand(const QStringList& arguments);
 int runProcessCommand(const QStringList& arguments);
 int runEvalCommand(const QStringList& arguments);
+int runRecordCommand(const QStringList& arguments);
+int runCompareCommand(const QStringList& arguments);
 
 }  // namespace docksight::cli

@@ -21,6 +21,8 @@ const std::map<QString, Command>& commands() {
       {"simulate", {docksight::cli::runSimulateCommand, "render a simulator scenario into a sequence directory"}},
       {"process", {docksight::cli::runProcessCommand, "run the pipeline on a sequence or the live simulator"}},
       {"eval", {docksight::cli::runEvalCommand, "compare the pipeline's poses with a sequence's ground truth"}},
+      {"record", {docksight::cli::runRecordCommand, "run the pipeline on a source and record frames and results"}},
+      {"compare", {docksight::cli::runCompareCommand, "compare two results CSVs frame by frame"}},
   };
   return table;
 }

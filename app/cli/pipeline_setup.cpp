@@ -46,6 +46,7 @@ PipelineSetup setUpPipeline(const QCommandLineParser& parser,
     return setup;
   }
   session.pipeline = std::move(pipeline).value();
+  session.configuration = std::move(configuration).value();
   setup.session = std::move(session);
   return setup;
 }

@@ -25,6 +25,7 @@ core::Result<core::Configuration> runConfigurationFrom(const QCommandLineParser&
                                                        const core::PluginRegistry& registry);
 
 struct PipelineSession {
+  core::Configuration configuration;  // what the pipeline was built from
   std::unique_ptr<core::PluginRegistry> registry;
   std::unique_ptr<core::Pipeline> pipeline;
 };

@@ -35,3 +35,8 @@ add_dependencies(tst_pipeline_runner docksight_detector_threshold docksight_dete
 
 # Core and the console name no shipped plugin id and no LED id: plugins are known as data.
 add_test(NAME check_no_plugin_names COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_no_plugin_names.sh ${PROJECT_SOURCE_DIR})
+
+# Recording and replay through docksight-cli: same results on replay, SIGKILL mid-run, damage.
+docksight_add_qtest(tst_recording SOURCES tst_recording.cpp TIMEOUT 600)
+add_dependencies(tst_recording docksight-cli docksight_detector_threshold docksight_detector_gradient
+  docksight_identifier_geometry docksight_solver_watt_lsq docksight_source_simulator docksight_source_sequence)
