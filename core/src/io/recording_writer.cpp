@@ -271,7 +271,12 @@ Status RecordingWriter::writeOne(const FrameResult& result) {
   std::snprintf(name, sizeof name, "%06llu.png", static_cast<unsigned long long>(frame.sequence));
   const fs::path path = fs::path(directory_) / "frames" / name;
   try {
-    if (!cv::imencode(".png", frame.image, files_->encoded, {cv::IMWRITE_PNG_COMPRESSION, options_.png_compression}))
+    // At the fast levels Huffman coding alone: a camera's pixel noise leaves LZ77 little to
+    // match, and skipping the search roughly halves the encoding time for much the same size.
+    const int strategy = options_.png_compression <= 3 ? cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY
+                                                        : cv::IMWRITE_PNG_STRATEGY_DEFAULT;
+    if (!cv::imencode(".png", frame.image, files_->encoded,
+                      {cv::IMWRITE_PNG_COMPRESSION, options_.png_compression, cv::IMWRITE_PNG_STRATEGY, strategy}))
       return Status::error(path.string() + ": cannot encode the PNG");
   } catch (const cv::Exception& e) {
     return Status::error(path.string() + ": cannot encode the PNG: " + e.what());

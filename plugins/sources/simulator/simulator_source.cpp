@@ -82,6 +82,17 @@ std::string SimulatorSource::resourcePath(const std::string& relative) const {
   return (std::filesystem::path(context_.resource_dir) / path).string();
 }
 
+core::Result<std::pair<core::CameraModel, core::UuvModel>> SimulatorSource::loadModels() const {
+  const std::string& camera_name = settings_.camera;
+  if (camera_name.find('/') != std::string::npos || camera_name.find("..") != std::string::npos)
+    return Status::error("simulator: camera must name a model in the resources' models folder, got '" + camera_name + "'");
+  auto camera = core::loadCameraModel(resourcePath("models/" + camera_name + ".json"));
+  if (!camera) return Status::error("simulator: " + camera.error());
+  auto uuv = core::loadUuvModel(resourcePath(settings_.uuv_model));
+  if (!uuv) return Status::error("simulator: " + uuv.error());
+  return std::pair{camera.value(), uuv.value()};
+}
+
 Status SimulatorSource::configure(const core::ParameterSet& parameters) {
   auto next = simulatorParameterBinder().apply(parameters, settings_);
   if (!next) return Status::error(std::string(kPluginId) + ": " + next.error());
@@ -94,6 +105,15 @@ Status SimulatorSource::configure(const core::ParameterSet& parameters) {
   const SimulatorSettings previous = settings_;
   settings_ = std::move(next).value();
   if (!open_) {
+    // The models are known as soon as their parameters are: the host reads the camera model
+    // before it opens the source.
+    auto models = loadModels();
+    if (!models) {
+      settings_ = previous;
+      return models.status();
+    }
+    camera_ = models->first;
+    uuv_ = models->second;
     applyInitialExposure();
     return Status::ok();
   }
@@ -110,25 +130,21 @@ Status SimulatorSource::configure(const core::ParameterSet& parameters) {
 
 Status SimulatorSource::open() {
   if (open_) return Status::ok();
+  auto models = loadModels();
+  if (!models) return models.status();
+  const auto& [camera, uuv] = models.value();
   const std::string& camera_name = settings_.camera;
-  if (camera_name.find('/') != std::string::npos || camera_name.find("..") != std::string::npos) {
-    return Status::error("simulator: camera must name a model in the resources' models folder, got '" + camera_name + "'");
-  }
-  auto camera = core::loadCameraModel(resourcePath("models/" + camera_name + ".json"));
-  if (!camera) return Status::error("simulator: " + camera.error());
-  auto uuv = core::loadUuvModel(resourcePath(settings_.uuv_model));
-  if (!uuv) return Status::error("simulator: " + uuv.error());
   auto scenario = core::makeScenario(settings_.scenario, scenarioOptions());
   if (!scenario) return Status::error("simulator: " + scenario.error());
   std::unique_ptr<core::SceneRenderer> renderer;
   try {
-    renderer = std::make_unique<core::SceneRenderer>(camera.value(), uuv.value());
+    renderer = std::make_unique<core::SceneRenderer>(camera, uuv);
   } catch (const std::exception& e) {  // e.g. no memory for a camera this large
     return Status::error(std::string("simulator: cannot set up the renderer: ") + e.what());
   }
   if (auto why = renderer->problem()) return Status::error("simulator: " + *why);
-  camera_ = camera.value();
-  uuv_ = uuv.value();
+  camera_ = camera;
+  uuv_ = uuv;
   scenario_ = std::move(scenario).value();
   renderer_ = std::move(renderer);
   next_index_ = 0;
@@ -228,7 +244,7 @@ Status SimulatorSource::setGain(double gain_db) {
 }
 
 std::optional<core::UuvModel> SimulatorSource::uuvModel() const {
-  if (!open_) return std::nullopt;
+  if (uuv_.leds.empty()) return std::nullopt;  // no model loaded yet
   return uuv_;
 }
 

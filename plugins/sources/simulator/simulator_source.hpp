@@ -59,6 +59,8 @@ class SimulatorSource final : public core::FrameSource {
  private:
   core::ScenarioOptions scenarioOptions() const;
   std::string resourcePath(const std::string& relative) const;
+  // The camera and UUV models the parameters name.
+  core::Result<std::pair<core::CameraModel, core::UuvModel>> loadModels() const;
   void applyInitialExposure();
 
   core::PluginContext context_;

@@ -107,14 +107,33 @@ class TestSimulatorSource final : public QObject {
     QVERIFY(source->grab().isOk());
   }
 
-  void badCameraIsReported() {
+  // A model that cannot be loaded is refused when it is configured: the host reads the models
+  // before it opens the source.
+  void badModelIsReported() {
+    auto* factory = qobject_cast<FrameSourceFactory*>(loader_.instance());
+    QVERIFY(factory);
+    auto source = factory->createSource(PluginContext{DOCKSIGHT_RESOURCE_DIR, {}});
+    ParameterSet parameters = defaults(schema_);
+    parameters.set("uuv_model", std::string("models/no-such-uuv.json"));
+    const Status configured = source->configure(validate(schema_, parameters).value());
+    QVERIFY(!configured);
+    QVERIFY2(configured.message().find("no-such-uuv") != std::string::npos, configured.message().c_str());
+    QVERIFY(source->open());  // the refused change lost nothing: the earlier settings hold
+  }
+
+  // The camera the parameters name is the model the host reads, before the source opens.
+  void cameraModelFollowsTheParameterBeforeOpen() {
     ParameterSet overrides;
-    overrides.set("uuv_model", std::string("models/no-such-uuv.json"));
+    overrides.set("camera", std::string("camera-1392x1040"));
     auto source = makeSource(overrides);
     QVERIFY(source);
-    const Status opened = source->open();
-    QVERIFY(!opened);
-    QVERIFY(opened.message().find("no-such-uuv") != std::string::npos);
+    QCOMPARE(source->cameraModel().width_px, 1392);
+    QCOMPARE(source->cameraModel().height_px, 1040);
+    QVERIFY(source->uuvModel().has_value());
+    QVERIFY(source->open() && source->start());
+    auto frame = source->grab();
+    QVERIFY(frame);
+    QCOMPARE(frame.value()->image.cols, 1392);
   }
 };
 
