@@ -21,6 +21,12 @@ if(DOCKSIGHT_PLUGIN_ARAVIS)
   pkg_check_modules(ARAVIS_TEST REQUIRED IMPORTED_TARGET aravis-0.8)
   docksight_add_qtest(tst_aravis_source SOURCES tst_aravis_source.cpp LIBRARIES PkgConfig::ARAVIS_TEST TIMEOUT 120)
   add_dependencies(tst_aravis_source docksight_source_aravis)
+  # `record --source aravis` against the fake camera run as a process (started and stopped by the test).
+  docksight_add_qtest(tst_record_aravis SOURCES tst_record_aravis.cpp TIMEOUT 300)
+  add_dependencies(tst_record_aravis docksight-cli docksight_source_aravis docksight_detector_threshold
+    docksight_detector_gradient docksight_identifier_geometry docksight_solver_watt_lsq)
+  # Both serve a fake camera on 127.0.0.1's GigE Vision port: never at the same time.
+  set_tests_properties(tst_aravis_source tst_record_aravis PROPERTIES RESOURCE_LOCK fake_gige_camera)
 endif()
 
 # The pipeline in closed loop with the simulator (tracker states, exposure control).

@@ -75,6 +75,13 @@ Result<std::unique_ptr<Pipeline>> Pipeline::create(PluginRegistry& registry, con
     if (!camera) return camera.status();
     components.camera = camera.value();
   } else {
+    // A camera knows its sensor (size, pixel format) only once it is open: a live source is
+    // opened here, so that every stage is built for the frames it will deliver. start() then
+    // finds it open.
+    const PluginInfo* info = registry.find(PluginKind::Source, components.source.id);
+    if (info && info->hints.live)
+      if (auto s = components.source.instance->open(); !s)
+        return Status::error("source '" + configuration.source + "': " + s.message());
     components.camera = components.source.instance->cameraModel();
   }
   auto uuv = uuvModelFor(configuration, *components.source.instance);
