@@ -12,31 +12,12 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
+#include "cli_run.hpp"
+
 namespace {
 
-struct Run {
-  bool exited = false;  // ended by exit(), not by a signal or a hang
-  int exit_code = -1;
-  QByteArray out;
-  QByteArray err;
-};
-
-Run runCli(const QStringList& arguments, const QString& working_directory = {}) {
-  QProcess process;
-  if (!working_directory.isEmpty()) process.setWorkingDirectory(working_directory);
-  process.start(DOCKSIGHT_BINARY_DIR "/bin/docksight-cli", arguments);
-  Run run;
-  if (!process.waitForFinished(120000)) {
-    process.kill();
-    process.waitForFinished();
-    return run;
-  }
-  run.exited = process.exitStatus() == QProcess::NormalExit;
-  run.exit_code = process.exitCode();
-  run.out = process.readAllStandardOutput();
-  run.err = process.readAllStandardError();
-  return run;
-}
+using docksight::fixtures::runCli;
+using Run = docksight::fixtures::CliRun;
 
 QByteArray readAll(const QString& path) {
   QFile file(path);

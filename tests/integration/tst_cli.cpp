@@ -9,24 +9,12 @@
 
 #include <map>
 
+#include "cli_run.hpp"
+
 namespace {
 
-struct Run {
-  int exit_code = -1;
-  QByteArray out;
-  QByteArray err;
-};
-
-Run runCli(const QStringList& arguments) {
-  QProcess process;
-  process.start(DOCKSIGHT_BINARY_DIR "/bin/docksight-cli", arguments);
-  Run run;
-  if (!process.waitForFinished(120000)) return run;
-  run.exit_code = process.exitCode();
-  run.out = process.readAllStandardOutput();
-  run.err = process.readAllStandardError();
-  return run;
-}
+using docksight::fixtures::runCli;
+using Run = docksight::fixtures::CliRun;
 
 }  // namespace
 

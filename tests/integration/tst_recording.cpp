@@ -18,28 +18,12 @@
 #include "docksight/io/csv.hpp"
 #include "docksight/io/sequence.hpp"
 
+#include "cli_run.hpp"
+
 namespace {
 
-struct Run {
-  int exit_code = -1;
-  QByteArray out;
-  QByteArray err;
-};
-
-Run runCli(const QStringList& arguments) {
-  QProcess process;
-  process.start(DOCKSIGHT_BINARY_DIR "/bin/docksight-cli", arguments);
-  Run run;
-  if (!process.waitForFinished(300000)) {
-    process.kill();
-    process.waitForFinished();
-    return run;
-  }
-  run.exit_code = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2;
-  run.out = process.readAllStandardOutput();
-  run.err = process.readAllStandardError();
-  return run;
-}
+using docksight::fixtures::runCli;
+using Run = docksight::fixtures::CliRun;
 
 std::size_t csvRows(const QString& path) {
   auto table = docksight::core::readCsv(path.toStdString());

@@ -48,15 +48,6 @@ std::string exactNumber(double value) {
   return std::string(text, end);
 }
 
-std::optional<PixelFormat> pixelFormatOf(const cv::Mat& image) {
-  switch (image.type()) {
-    case CV_8UC1: return PixelFormat::Mono8;
-    case CV_16UC1: return PixelFormat::Mono16;
-    case CV_8UC3: return PixelFormat::Bgr8;
-    default: return std::nullopt;
-  }
-}
-
 // Writes `bytes` to a temporary name in `frames/` and renames it into place, so that a frame
 // file is either absent or whole.
 Status writeFrameFile(const fs::path& path, const std::vector<std::uint8_t>& bytes) {

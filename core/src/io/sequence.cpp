@@ -20,6 +20,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+std::string framePath(const std::string& directory, std::uint64_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06llu.png", static_cast<unsigned long long>(index));
+  return (fs::path(directory) / "frames" / name).string();
+}
+
+}  // namespace
+
 // The pixel format an image is (mono8, mono16, bgr8), or none for another type.
 std::optional<PixelFormat> pixelFormatOf(const cv::Mat& image) {
   switch (image.type()) {
@@ -29,14 +37,6 @@ std::optional<PixelFormat> pixelFormatOf(const cv::Mat& image) {
     default: return std::nullopt;
   }
 }
-
-std::string framePath(const std::string& directory, std::uint64_t index) {
-  char name[32];
-  std::snprintf(name, sizeof name, "%06llu.png", static_cast<unsigned long long>(index));
-  return (fs::path(directory) / "frames" / name).string();
-}
-
-}  // namespace
 
 SequenceWriter::~SequenceWriter() = default;
 

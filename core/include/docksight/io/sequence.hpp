@@ -64,6 +64,9 @@ struct SequenceFrameInfo final {
   int significant_bits = 0;  // 0: the PNG's own depth (8 or 16)
 };
 
+// The pixel format an image is (mono8, mono16, bgr8), or none for another type.
+std::optional<PixelFormat> pixelFormatOf(const cv::Mat& image);
+
 // True when `path` is one of the files of the sequence directory `directory` (camera.json,
 // uuv.json, frames.csv, truth.csv, anything under frames/): an output that would overwrite it
 // is refused.
