@@ -122,13 +122,14 @@ std::string toString(PluginKind kind) {
     case PluginKind::Identifier: return "identifier";
     case PluginKind::Solver: return "solver";
     case PluginKind::Filter: return "filter";
+    case PluginKind::Output: return "output";
   }
   return "unknown";
 }
 
 std::optional<PluginKind> pluginKindFromString(const std::string& text) {
   for (auto kind : {PluginKind::Source, PluginKind::Detector, PluginKind::Identifier, PluginKind::Solver,
-                    PluginKind::Filter})
+                    PluginKind::Filter, PluginKind::Output})
     if (toString(kind) == text) return kind;
   return std::nullopt;
 }
@@ -140,6 +141,7 @@ std::string interfaceIdFor(PluginKind kind) {
     case PluginKind::Identifier: return DOCKSIGHT_LED_IDENTIFIER_IID;
     case PluginKind::Solver: return DOCKSIGHT_POSE_SOLVER_IID;
     case PluginKind::Filter: return DOCKSIGHT_POSE_FILTER_IID;
+    case PluginKind::Output: return DOCKSIGHT_POSE_OUTPUT_IID;
   }
   return {};
 }
@@ -160,7 +162,7 @@ Result<PluginInfo> pluginInfoFromMetadata(const QJsonObject& qt_metadata, const 
   if (!isPluginIdText(info.id))
     return Status::error("metadata 'id' must be lower-case letters, digits, '-' or '_' (got '" + info.id + "')");
   const auto kind = pluginKindFromString(meta.value(QLatin1String("kind")).toString().toStdString());
-  if (!kind) return Status::error("metadata 'kind' must be source, detector, identifier, solver or filter");
+  if (!kind) return Status::error("metadata 'kind' must be source, detector, identifier, solver, filter or output");
   info.kind = *kind;
   info.version = meta.value(QLatin1String("version")).toString().toStdString();
   if (!isVersionText(info.version))
@@ -360,6 +362,12 @@ Result<std::unique_ptr<PoseFilter>> PluginRegistry::createFilter(const std::stri
   auto f = factory<PoseFilterFactory>(PluginKind::Filter, id);
   if (!f) return f.status();
   return checked(f.value()->createFilter(context_), "filter '" + id + "'");
+}
+
+Result<std::unique_ptr<PoseOutput>> PluginRegistry::createOutput(const std::string& id) {
+  auto f = factory<PoseOutputFactory>(PluginKind::Output, id);
+  if (!f) return f.status();
+  return checked(f.value()->createOutput(context_), "output '" + id + "'");
 }
 
 }  // namespace docksight::core

@@ -10,6 +10,7 @@
 #include "docksight/interfaces/led_identifier.hpp"
 #include "docksight/interfaces/plugin_context.hpp"
 #include "docksight/interfaces/pose_filter.hpp"
+#include "docksight/interfaces/pose_output.hpp"
 #include "docksight/interfaces/pose_solver.hpp"
 #include "docksight/parameters.hpp"
 #include "docksight/status.hpp"
@@ -19,7 +20,7 @@ class QJsonObject;
 
 namespace docksight::core {
 
-enum class PluginKind { Source = 1, Detector, Identifier, Solver, Filter };
+enum class PluginKind { Source = 1, Detector, Identifier, Solver, Filter, Output };
 
 std::string toString(PluginKind kind);
 std::optional<PluginKind> pluginKindFromString(const std::string& text);
@@ -102,6 +103,7 @@ class PluginRegistry final {
   Result<std::unique_ptr<LedIdentifier>> createIdentifier(const std::string& id);
   Result<std::unique_ptr<PoseSolver>> createSolver(const std::string& id);
   Result<std::unique_ptr<PoseFilter>> createFilter(const std::string& id);
+  Result<std::unique_ptr<PoseOutput>> createOutput(const std::string& id);
 
  private:
   template <typename Factory>

@@ -20,6 +20,7 @@
 #include "docksight/interfaces/led_identifier.hpp"
 #include "docksight/interfaces/plugin_context.hpp"
 #include "docksight/interfaces/pose_filter.hpp"
+#include "docksight/interfaces/pose_output.hpp"
 #include "docksight/interfaces/pose_solver.hpp"
 
 namespace docksight::core {
@@ -71,6 +72,14 @@ class FilterFactoryOf : public QObject, public PoseFilterFactory {
  public:
   std::unique_ptr<PoseFilter> createFilter(const PluginContext& context) override {
     return makePluginInstance<Filter>(context);
+  }
+};
+
+template <typename Output>
+class OutputFactoryOf : public QObject, public PoseOutputFactory {
+ public:
+  std::unique_ptr<PoseOutput> createOutput(const PluginContext& context) override {
+    return makePluginInstance<Output>(context);
   }
 };
 
