@@ -20,10 +20,12 @@ add_library(docksight_core SHARED
   src/io/sequence.cpp
   src/io/truth_csv.cpp
   src/io/results_csv.cpp
+  src/io/pose_datagram.cpp
   src/pipeline/detection_stage.cpp
   src/pipeline/filter_stage.cpp
   src/pipeline/identification_stage.cpp
   src/pipeline/led_search.cpp
+  src/pipeline/output_stage.cpp
   src/pipeline/parameter_owner_table.cpp
   src/pipeline/pipeline.cpp
   src/pipeline/pipeline_create.cpp

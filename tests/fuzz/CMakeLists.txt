@@ -10,7 +10,8 @@ set(DOCKSIGHT_FUZZ_TARGETS
   frames_csv
   truth_csv
   results_csv
-  frame_image)
+  frame_image
+  pose_datagram)
 
 foreach(target IN LISTS DOCKSIGHT_FUZZ_TARGETS)
   set(program fuzz_${target})

@@ -14,7 +14,7 @@ status=0
 ran=0
 declare -A dictionary=(
   [camera_json]=json [uuv_json]=json [configuration]=json [plugin_metadata]=json
-  [frames_csv]=csv [truth_csv]=csv [results_csv]=csv [frame_image]=png)
+  [frames_csv]=csv [truth_csv]=csv [results_csv]=csv [frame_image]=png [pose_datagram]=json)
 
 for program in "$build"/fuzz/fuzz_*; do
   [ -x "$program" ] || continue

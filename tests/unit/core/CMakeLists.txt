@@ -11,3 +11,7 @@ docksight_add_qtest(tst_plugin_registry SOURCES tst_plugin_registry.cpp)
 target_compile_definitions(tst_plugin_registry PRIVATE
   DOCKSIGHT_FIXTURE_PLUGIN_DIR="${DOCKSIGHT_FIXTURE_PLUGIN_DIR}")
 add_dependencies(tst_plugin_registry docksight_fixture_plugins)
+# The pose datagram; it also reads the fuzz seeds written from README's byte layout.
+docksight_add_qtest(tst_pose_datagram SOURCES tst_pose_datagram.cpp)
+target_compile_definitions(tst_pose_datagram PRIVATE
+  DOCKSIGHT_POSE_DATAGRAM_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/pose_datagram")
