@@ -15,6 +15,7 @@ void addPipelineRunOptions(QCommandLineParser& parser) {
                     "Solve every frame on its own: no tracker, no stage schedule, no prior pose, no warm start "
                     "(pipeline mode single_frame)."});
   parser.addOption({"frames", "Process at most this many frames (0: all).", "n", "0"});
+  parser.addOption({"set", "Sets one parameter of any owner, e.g. udp.port=47001 (repeatable).", "owner.name=value"});
   parser.addOption({"detections-out", "Write every fused detection of every frame to this CSV.", "file"});
 }
 
@@ -22,6 +23,8 @@ core::Result<core::Configuration> runConfigurationFrom(const QCommandLineParser&
                                                        const core::PluginRegistry& registry) {
   auto configuration = core::configurationFrom(parser, registry);
   if (!configuration) return configuration.status();
+  for (const QString& assignment : parser.values("set"))
+    if (auto s = core::applyParameterAssignment(configuration.value(), assignment); !s) return s;
   if (parser.isSet("single-frame"))
     configuration->parameters[std::string(core::kPipelineOwner)].insert("mode", "single_frame");
   return configuration;

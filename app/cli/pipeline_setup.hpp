@@ -16,11 +16,11 @@
 
 namespace docksight::cli {
 
-// The shared pipeline options (core::addPipelineOptions), --single-frame, --frames and
+// The shared pipeline options (core::addPipelineOptions), --single-frame, --frames, --set and
 // --detections-out.
 void addPipelineRunOptions(QCommandLineParser& parser);
 
-// The configuration the options describe (core::configurationFrom), with --single-frame.
+// The configuration the options describe (core::configurationFrom), with --set and --single-frame.
 core::Result<core::Configuration> runConfigurationFrom(const QCommandLineParser& parser,
                                                        const core::PluginRegistry& registry);
 

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <filesystem>
 
+#include <cmath>
+
 #include <QJsonValue>
+#include <QRegularExpression>
 
 #include "docksight/plugin_registry.hpp"
 
@@ -60,6 +63,9 @@ void addPipelineOptions(QCommandLineParser& parser) {
   parser.addOption({"identifier", "LED identifier plugin id.", "id"});
   parser.addOption({"solver", "Pose solver plugin id.", "id"});
   parser.addOption({"filter", "Pose filter plugin id, or none.", "id"});
+  parser.addOption({"output",
+                    "Pose output plugin id; repeat for several (replaces the configuration's outputs; none: no output).",
+                    "id"});
   parser.addOption({"input", "A recording to play (e.g. a sequence directory): selects the source that opens it.", "path"});
   parser.addOption({"scenario", "Scenario of a source that has scenarios (a simulated one).", "name"});
   parser.addOption({"seed", "Random seed of a source that has one (a simulated one).", "n"});
@@ -92,7 +98,47 @@ Result<PipelineOverrides> pipelineOverridesFrom(const QCommandLineParser& parser
     }
     overrides.detectors = ids;
   }
+  if (parser.isSet("output")) {
+    std::vector<std::string> ids;
+    const QStringList values = parser.values("output");
+    for (const QString& id : values) {
+      if (id == QLatin1String("none") && values.size() == 1) break;
+      if (!isPluginId(id) || id == QLatin1String("none"))
+        return Status::error("--output '" + id.toStdString() +
+                             "' is not an output plugin id (or none alone for no output)");
+      if (std::find(ids.begin(), ids.end(), id.toStdString()) != ids.end())
+        return Status::error("--output names '" + id.toStdString() + "' twice");
+      ids.push_back(id.toStdString());
+    }
+    overrides.outputs = ids;
+  }
   return overrides;
+}
+
+Status applyParameterAssignment(Configuration& configuration, const QString& assignment) {
+  static const QRegularExpression pattern(QStringLiteral("^([a-z0-9_-]+)\\.([a-z0-9_]+)=(.*)$"));
+  const auto match = pattern.match(assignment);
+  if (!match.hasMatch())
+    return Status::error("--set '" + assignment.toStdString() +
+                         "' must read owner.name=value (e.g. simulator.frame_rate_hz=25)");
+  const QString owner = match.captured(1);
+  const QString name = match.captured(2);
+  const QString text = match.captured(3);
+  QJsonValue value;
+  bool is_number = false;
+  const double number = text.toDouble(&is_number);
+  if (text == QLatin1String("true") || text == QLatin1String("false")) {
+    value = text == QLatin1String("true");
+  } else if (is_number && std::isfinite(number)) {
+    // Whole numbers stay integers so that int parameters accept them.
+    bool is_integer = false;
+    const qlonglong integer = text.toLongLong(&is_integer);
+    value = is_integer ? QJsonValue(integer) : QJsonValue(number);
+  } else {
+    value = text;
+  }
+  configuration.parameters[owner.toStdString()].insert(name, value);
+  return Status::ok();
 }
 
 Result<std::string> sourceForInput(const PluginRegistry& registry, const std::string& path,

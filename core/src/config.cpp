@@ -42,6 +42,21 @@ Result<std::map<std::string, QJsonObject>> parametersFrom(const JsonFields& fiel
   return parameters;
 }
 
+// "outputs": an array of distinct output ids, possibly empty.
+Result<std::vector<std::string>> outputsFrom(const JsonFields& fields) {
+  const QJsonValue value = fields.value("outputs");
+  if (!value.isArray()) return fields.fieldError("outputs", "must be an array of output plugin ids (may be empty)");
+  std::vector<std::string> ids;
+  for (const auto& id : value.toArray()) {
+    if (!id.isString() || id.toString().isEmpty()) return fields.fieldError("outputs", "must contain only ids");
+    const std::string text = id.toString().toStdString();
+    if (std::find(ids.begin(), ids.end(), text) != ids.end())
+      return fields.fieldError("outputs", "names '" + text + "' twice");
+    ids.push_back(text);
+  }
+  return ids;
+}
+
 Status readDefaultModels(const JsonFields& fields, const std::string& base_directory, Configuration& configuration) {
   if (!fields.has("default_models")) return Status::ok();
   const QJsonValue value = fields.value("default_models");
@@ -66,6 +81,7 @@ std::vector<std::string> Configuration::pluginIds() const {
   if (!identifier.empty()) ids.push_back(identifier);
   if (!solver.empty()) ids.push_back(solver);
   if (hasFilter()) ids.push_back(filter);
+  ids.insert(ids.end(), outputs.begin(), outputs.end());
   return ids;
 }
 
@@ -74,7 +90,7 @@ Result<Configuration> configurationFromJson(const QJsonObject& json, const std::
                                             ConfigurationLayer layer) {
   JsonFields fields(json, context);
   if (auto s = fields.rejectUnknownKeys({"source", "detectors", "identifier", "solver", "filter", "camera", "uuv",
-                                         "default_models", "parameters", "schedule"});
+                                         "default_models", "parameters", "schedule", "outputs"});
       !s)
     return s;
   Configuration configuration = std::move(base);
@@ -103,6 +119,11 @@ Result<Configuration> configurationFromJson(const QJsonObject& json, const std::
       if (!id.isString() || id.toString().isEmpty()) return fields.fieldError("detectors", "must contain only ids");
       configuration.detectors.push_back(id.toString().toStdString());
     }
+  }
+  if (fields.has("outputs")) {
+    auto outputs = outputsFrom(fields);
+    if (!outputs) return outputs.status();
+    configuration.outputs = std::move(outputs).value();
   }
   auto parameters = parametersFrom(fields);
   if (!parameters) return parameters.status();
@@ -133,6 +154,11 @@ QJsonObject configurationToJson(const Configuration& configuration) {
                    {"parameters", parameters}};
   if (!configuration.source.empty()) json.insert("source", QString::fromStdString(configuration.source));
   if (!configuration.detectors.empty()) json.insert("detectors", detectors);
+  if (!configuration.outputs.empty()) {
+    QJsonArray outputs;
+    for (const auto& id : configuration.outputs) outputs.append(QString::fromStdString(id));
+    json.insert("outputs", outputs);
+  }
   if (!configuration.solver.empty()) json.insert("solver", QString::fromStdString(configuration.solver));
   if (!configuration.identifier.empty()) json.insert("identifier", QString::fromStdString(configuration.identifier));
   if (!configuration.camera_path.empty()) json.insert("camera", QString::fromStdString(configuration.camera_path));
@@ -183,6 +209,7 @@ Result<Configuration> resolveConfiguration(const PipelineOverrides& overrides) {
   if (overrides.identifier) configuration->identifier = *overrides.identifier;
   if (overrides.solver) configuration->solver = *overrides.solver;
   if (overrides.filter) configuration->filter = *overrides.filter;
+  if (overrides.outputs) configuration->outputs = *overrides.outputs;
   return configuration;
 }
 
@@ -218,6 +245,8 @@ Status validateAgainst(const Configuration& configuration, const PluginRegistry&
   if (auto s = require(PluginKind::Solver, configuration.solver); !s) return s;
   if (configuration.hasFilter())
     if (auto s = require(PluginKind::Filter, configuration.filter); !s) return s;
+  for (const auto& id : configuration.outputs)
+    if (auto s = require(PluginKind::Output, id); !s) return s;
   const auto plugin = [&registry](const std::string& id) -> const PluginInfo* {
     for (const auto& info : registry.plugins())
       if (info.id == id) return &info;

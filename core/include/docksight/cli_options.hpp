@@ -1,6 +1,7 @@
 #pragma once
 // The options every pipeline command of docksight-cli and the console share:
 // --config FILE --detectors ID[,ID] --identifier ID --solver ID --filter ID|none --source ID,
+// --output ID (repeatable; replaces the configuration's outputs, "none" for none),
 // and the source shortcuts: --input PATH (the source whose metadata hints it is opened from a
 // path of that kind, e.g. a sequence directory) and --scenario NAME, --seed N (the parameters
 // of those names of a source whose hints list them). Defined once here so that every command
@@ -26,6 +27,11 @@ Result<PipelineOverrides> pipelineOverridesFrom(const QCommandLineParser& parser
 // the file, the role overrides, then the source shortcuts.
 Result<Configuration> configurationFrom(const QCommandLineParser& parser, const PluginRegistry& registry,
                                         const std::vector<std::string>& extra_defaults = {});
+
+// One "owner.name=value" assignment (the --set option of the console and docksight-cli) into
+// the configuration's parameters: true/false become booleans, whole numbers integers, other
+// numbers doubles, anything else a string; the owner's schema checks it later.
+Status applyParameterAssignment(Configuration& configuration, const QString& assignment);
 
 // The source plugin that opens `path` (a directory or a file, by its input hint); `requested`
 // (from --source), when given, must be one of them.

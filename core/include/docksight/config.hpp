@@ -8,6 +8,7 @@
 //   "identifier": "geometry",         (empty: none, so nothing is identified)
 //   "solver": "watt-lsq",
 //   "filter": "none",
+//   "outputs": ["udp"],               (optional: where each frame's result is sent; none by default)
 //   "camera": "camera.json",          (optional, relative to the file)
 //   "uuv": "uuv.json",                (optional, relative to the file)
 //   "default_models": {"camera": "...", "uuv": "..."},
@@ -47,6 +48,7 @@ struct Configuration final {
   std::string identifier;           // empty: none (nothing is identified, no pose)
   std::string solver;
   std::string filter;               // empty or "none": no filter
+  std::vector<std::string> outputs;  // each frame's result goes to each of these; may be empty
   std::string camera_path;          // absolute after loading; empty: the source's model
   std::string uuv_path;             // absolute after loading; empty: the source's model
   std::string default_camera_path;  // where neither camera_path nor the source has one
@@ -63,7 +65,7 @@ struct Configuration final {
 
   bool hasFilter() const { return !filter.empty() && filter != "none"; }
   // The parameter owners the roles name, in pipeline order: source, detectors, identifier,
-  // solver, filter.
+  // solver, filter, outputs.
   std::vector<std::string> pluginIds() const;
 };
 
@@ -90,6 +92,7 @@ struct PipelineOverrides final {
   std::optional<std::string> identifier;
   std::optional<std::string> solver;
   std::optional<std::string> filter;
+  std::optional<std::vector<std::string>> outputs;  // replaces the configuration's list
   std::optional<std::string> source;
   // Defaults layers laid over default.json before the file (the console's defaults).
   std::vector<std::string> extra_defaults;

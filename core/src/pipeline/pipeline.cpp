@@ -11,6 +11,7 @@
 #include "filter_stage.hpp"
 #include "led_search.hpp"
 #include "identification_stage.hpp"
+#include "output_stage.hpp"
 #include "parameter_owner_table.hpp"
 #include "solver_stage.hpp"
 
@@ -27,12 +28,16 @@ Pipeline::Pipeline(PipelineComponents components)
           std::make_unique<IdentificationStage>(components_.identifier, components_.uuv, components_.camera)),
       solving_(std::make_unique<SolverStage>(components_.solver, components_.camera, components_.uuv)),
       filtering_(std::make_unique<FilterStage>(components_.filter)),
+      outputs_(std::make_unique<OutputStage>(components_.outputs)),
       owners_(std::make_unique<ParameterOwnerTable>()),
       settings_(pipelineParameterBinder().defaults()) {
   if (components_.source) capabilities_ = components_.source.instance->capabilities();
 }
 
-Pipeline::~Pipeline() { stop(); }
+Pipeline::~Pipeline() {
+  stop();
+  outputs_->close();
+}
 
 Result<std::unique_ptr<Pipeline>> Pipeline::fromComponents(PipelineComponents components,
                                                            const Configuration& configuration) {
@@ -41,9 +46,14 @@ Result<std::unique_ptr<Pipeline>> Pipeline::fromComponents(PipelineComponents co
   if (components.detectors.empty()) return Status::error("the pipeline needs at least one detector");
   for (const auto& detector : components.detectors)
     if (!detector) return Status::error("detector '" + detector.id + "' has no instance");
+  for (const auto& output : components.outputs)
+    if (!output) return Status::error("output '" + output.id + "' has no instance");
   std::unique_ptr<Pipeline> pipeline(new Pipeline(std::move(components)));
   if (auto s = pipeline->buildOwnerTable(); !s) return s;
   if (auto s = pipeline->configure(configuration); !s) return s;
+  // Opened once configured, so that a receiver address that cannot work fails the build of
+  // the pipeline rather than its first frame.
+  if (auto s = pipeline->outputs_->open(); !s) return s;
   return pipeline;
 }
 
@@ -102,7 +112,15 @@ Status Pipeline::buildOwnerTable() {
   };
   if (auto s = add_plugin(components_.identifier); !s) return s;
   if (auto s = add_plugin(components_.solver); !s) return s;
-  return add_plugin(components_.filter);
+  if (auto s = add_plugin(components_.filter); !s) return s;
+  for (auto& output : components_.outputs) {
+    PoseOutput* instance = output.instance.get();
+    if (auto s = owners_->add(output.id, output.schema,
+                              [instance](const ParameterSet& values) { return instance->configure(values); });
+        !s)
+      return s;
+  }
+  return Status::ok();
 }
 
 Status Pipeline::configure(const Configuration& configuration) {
@@ -254,18 +272,37 @@ std::vector<std::string> Pipeline::detectorIds() const {
   return ids;
 }
 
+std::vector<std::string> Pipeline::outputIds() const {
+  std::vector<std::string> ids;
+  for (const auto& output : components_.outputs) ids.push_back(output.id);
+  return ids;
+}
+
+std::vector<OutputCounters> Pipeline::outputCounters() const {
+  std::vector<OutputCounters> counters;
+  for (const auto& output : components_.outputs) counters.push_back(output.instance->counters());
+  return counters;
+}
+
 TrackerState Pipeline::trackerState() const { return tracker_->state(); }
 
 FrameResult Pipeline::process(const FramePtr& frame) {
   FrameResult result;
-  if (!acquire(frame, result)) return result;
   // No exception leaves a frame: a plugin that throws, or memory that runs out, fails this
   // frame with the reason and the next frame starts afresh.
   try {
-    runStages(frame, result);
+    if (acquire(frame, result)) runStages(frame, result);
   } catch (const std::exception& e) {
     result.frame_problem = std::string("processing failed: ") + e.what();
-    result.events.push_back("frame " + std::to_string(frame->sequence) + ": " + result.frame_problem);
+    result.events.push_back("frame " + std::to_string(result.sequence) + ": " + result.frame_problem);
+  }
+  // Every frame reaches the outputs, also one no stage could use, so that a receiver sees the
+  // state (and that frames still come) whatever happened.
+  try {
+    StageLog log(result);
+    outputs_->publish(result, log);
+  } catch (const std::exception& e) {
+    result.events.push_back("frame " + std::to_string(result.sequence) + ": output failed: " + e.what());
   }
   return result;
 }

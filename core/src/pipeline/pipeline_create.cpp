@@ -69,6 +69,12 @@ Result<std::unique_ptr<Pipeline>> Pipeline::create(PluginRegistry& registry, con
     if (!filter) return filter.status();
     components.filter = std::move(filter).value();
   }
+  for (const auto& id : configuration.outputs) {
+    auto output = slotFor<PoseOutput>(registry, PluginKind::Output, id,
+                                      [&registry](const std::string& i) { return registry.createOutput(i); });
+    if (!output) return output.status();
+    components.outputs.push_back(std::move(output).value());
+  }
 
   if (!configuration.camera_path.empty()) {
     auto camera = loadCameraModel(configuration.camera_path);

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include <QJsonValue>
-#include <QRegularExpression>
 
 #include "docksight/cli_options.hpp"
 
@@ -19,29 +18,7 @@ void addConsoleOptions(QCommandLineParser& parser) {
 }
 
 core::Status applyParameterAssignment(core::Configuration& configuration, const QString& assignment) {
-  static const QRegularExpression pattern(QStringLiteral("^([a-z0-9_-]+)\\.([a-z0-9_]+)=(.*)$"));
-  const auto match = pattern.match(assignment);
-  if (!match.hasMatch())
-    return core::Status::error("--set '" + assignment.toStdString() +
-                               "' must read owner.name=value (e.g. simulator.frame_rate_hz=25)");
-  const QString owner = match.captured(1);
-  const QString name = match.captured(2);
-  const QString text = match.captured(3);
-  QJsonValue value;
-  bool is_number = false;
-  const double number = text.toDouble(&is_number);
-  if (text == QLatin1String("true") || text == QLatin1String("false")) {
-    value = text == QLatin1String("true");
-  } else if (is_number && std::isfinite(number)) {
-    // Whole numbers stay integers so that int parameters accept them.
-    bool is_integer = false;
-    const qlonglong integer = text.toLongLong(&is_integer);
-    value = is_integer ? QJsonValue(integer) : QJsonValue(number);
-  } else {
-    value = text;
-  }
-  configuration.parameters[owner.toStdString()].insert(name, value);
-  return core::Status::ok();
+  return core::applyParameterAssignment(configuration, assignment);
 }
 
 std::string consoleDefaultsPath() { return core::defaultResourceDirectory() + "/config/console.json"; }

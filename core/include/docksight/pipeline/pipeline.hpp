@@ -1,7 +1,8 @@
 #pragma once
 // The per-frame path, one call per stage with its inputs and outputs in view:
-//   acquire -> detect -> fuse -> track -> identify -> solve -> filter -> FrameResult.
-// Everything a frame produced is in its one FrameResult.
+//   acquire -> detect -> fuse -> track -> identify -> solve -> filter -> FrameResult -> outputs.
+// Everything a frame produced is in its one FrameResult; every result, with a pose or without,
+// is handed to each output (which never blocks).
 //
 // The pipeline never blocks on a sink. It does not touch the source while processing: the
 // exposure and gain it wants applied are read with takeSourceCommands() by whoever drives the
@@ -22,6 +23,7 @@
 #include "docksight/interfaces/led_detector.hpp"
 #include "docksight/interfaces/led_identifier.hpp"
 #include "docksight/interfaces/pose_filter.hpp"
+#include "docksight/interfaces/pose_output.hpp"
 #include "docksight/interfaces/pose_solver.hpp"
 #include "docksight/parameters.hpp"
 #include "docksight/pipeline/pipeline_settings.hpp"
@@ -36,6 +38,7 @@ class DetectionStage;
 class IdentificationStage;
 class SolverStage;
 class FilterStage;
+class OutputStage;
 class ParameterOwnerTable;
 class StageLog;
 struct FusionParameters;
@@ -58,6 +61,7 @@ struct PipelineComponents final {
   PluginSlot<LedIdentifier> identifier;        // optional: the interim layout rule otherwise
   PluginSlot<PoseSolver> solver;               // optional: no pose otherwise
   PluginSlot<PoseFilter> filter;               // optional
+  std::vector<PluginSlot<PoseOutput>> outputs; // zero or more; opened when the pipeline is built
   CameraModel camera;
   UuvModel uuv;
 };
@@ -109,8 +113,8 @@ class Pipeline final {
   Status setManualGain(double gain_db);
   void reset();  // tracker to Initializing, identifier and filter forget their history
 
-  // Owners: detector ids, "fusion", "tracker", "pipeline", the source, identifier, solver and
-  // filter ids.
+  // Owners: detector ids, "fusion", "tracker", "pipeline", the source, identifier, solver,
+  // filter and output ids.
   std::vector<std::string> parameterOwners() const;
   const ParameterSchema* schemaOf(const std::string& owner) const;
   // Values in force for an owner: defaults, then configured values, then the schedule's.
@@ -122,6 +126,9 @@ class Pipeline final {
   const SourceCapabilities& sourceCapabilities() const { return capabilities_; }
   std::vector<std::string> detectorIds() const;
   const std::string& solverId() const { return components_.solver.id; }
+  std::vector<std::string> outputIds() const;
+  // What each output has sent, dropped and failed so far, in outputIds() order.
+  std::vector<OutputCounters> outputCounters() const;
   PipelineMode mode() const { return settings_.mode; }
   TrackerState trackerState() const;
   const Tracker& tracker() const { return *tracker_; }
@@ -148,6 +155,7 @@ class Pipeline final {
   std::unique_ptr<IdentificationStage> identification_;
   std::unique_ptr<SolverStage> solving_;
   std::unique_ptr<FilterStage> filtering_;
+  std::unique_ptr<OutputStage> outputs_;
   std::unique_ptr<ParameterOwnerTable> owners_;
   PipelineSettings settings_;
   std::map<std::string, ParameterSet> configured_;  // by owner, validated
