@@ -1,0 +1,2 @@
+# One folder per output plugin.
+add_subdirectory(udp)
