@@ -8,6 +8,7 @@ add_executable(docksight-cli
   cli/command_simulate.cpp
   cli/command_process.cpp
   cli/command_eval.cpp
+  cli/command_listen.cpp
   cli/output_paths.cpp
   cli/output_paths.hpp)
 target_link_libraries(docksight-cli PRIVATE docksight::core)

@@ -22,6 +22,22 @@ namespace docksight::cli {
 
 namespace {
 
+// What each pose output did; dropped datagrams (an absent or slow receiver) are normal, so this
+// goes to stderr as information, not as an error.
+void printOutputCounters(const core::Pipeline& pipeline) {
+  const auto ids = pipeline.outputIds();
+  const auto counters = pipeline.outputCounters();
+  for (std::size_t i = 0; i < ids.size() && i < counters.size(); ++i)
+    std::fprintf(stderr, "process: output %s: %llu sent, %llu dropped, %llu failed, %llu skipped\n", ids[i].c_str(),
+                 static_cast<unsigned long long>(counters[i].sent), static_cast<unsigned long long>(counters[i].dropped),
+                 static_cast<unsigned long long>(counters[i].failed),
+                 static_cast<unsigned long long>(counters[i].skipped));
+}
+
+}  // namespace
+
+namespace {
+
 // The run's outputs, in the order they were asked for.
 struct Outputs final {
   std::unique_ptr<core::ResultsCsvWriter> results;
@@ -173,6 +189,7 @@ int runProcessCommand(const QStringList& arguments) {
   }
   if (outputs.frames_without_truth > 0)
     std::fprintf(stderr, "process: %lld frames had no ground truth to write\n", outputs.frames_without_truth);
+  printOutputCounters(pipeline);
   if (core::stopRequested()) {
     std::fprintf(stderr, "process: stopped by a signal after %lld frames; the outputs hold them\n", processed);
     return core::stopExitCode();

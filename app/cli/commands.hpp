@@ -9,5 +9,6 @@ int runPluginsCommand(const QStringList& arguments);
 int runSimulateCommand(const QStringList& arguments);
 int runProcessCommand(const QStringList& arguments);
 int runEvalCommand(const QStringList& arguments);
+int runListenCommand(const QStringList& arguments);
 
 }  // namespace docksight::cli

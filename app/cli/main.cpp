@@ -21,6 +21,7 @@ const std::map<QString, Command>& commands() {
       {"simulate", {docksight::cli::runSimulateCommand, "render a simulator scenario into a sequence directory"}},
       {"process", {docksight::cli::runProcessCommand, "run the pipeline on a sequence or the live simulator"}},
       {"eval", {docksight::cli::runEvalCommand, "compare the pipeline's poses with a sequence's ground truth"}},
+      {"listen", {docksight::cli::runListenCommand, "receive and print the pose datagrams of a udp output"}},
   };
   return table;
 }

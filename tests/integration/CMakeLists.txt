@@ -35,3 +35,10 @@ add_dependencies(tst_pipeline_runner docksight_detector_threshold docksight_dete
 
 # Core and the console name no shipped plugin id and no LED id: plugins are known as data.
 add_test(NAME check_no_plugin_names COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_no_plugin_names.sh ${PROJECT_SOURCE_DIR})
+
+# Pose outputs: the udp output in a pipeline, and docksight-cli process --output udp received by
+# docksight-cli listen.
+docksight_add_qtest(tst_pose_output SOURCES tst_pose_output.cpp)
+add_dependencies(tst_pose_output docksight-cli docksight_output_udp docksight_detector_threshold
+  docksight_detector_gradient docksight_identifier_geometry docksight_solver_watt_lsq docksight_filter_kalman
+  docksight_filter_ewma docksight_source_simulator)
