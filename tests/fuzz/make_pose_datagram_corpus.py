@@ -28,13 +28,13 @@ def tracking():
         covariance[i * 6 + i] = 1e-4 if i < 3 else 3e-4
     covariance[5] = covariance[30] = 1e-5
     return dict(version=1, frame_timestamp_ns=1734400000123456789, send_time_ns=1734400000125456789,
-                sequence=1234, state="Tracking", single_frame=False, pose_valid=True, homing_only=False,
+                frame_sequence=1234, state="Tracking", single_frame=False, pose_valid=True, homing_only=False,
                 pose_source="filter", n_leds=5, identity_confidence=0.93, ambiguous=False,
                 covariance=covariance, **pose)
 
 
 def no_pose():
-    return dict(version=1, frame_timestamp_ns=100000000, send_time_ns=1734400000000000000, sequence=1,
+    return dict(version=1, frame_timestamp_ns=100000000, send_time_ns=1734400000000000000, frame_sequence=1,
                 state="Acquiring", single_frame=False, pose_valid=False, homing_only=False, pose_source="none",
                 n_leds=0, identity_confidence=None, ambiguous=False, covariance=None,
                 **{name: None for name in POSE})
@@ -55,7 +55,7 @@ def binary(d):
     flags = (1 if d["pose_valid"] else 0) | (2 if d["homing_only"] else 0) | (4 if d["single_frame"] else 0) | \
             (8 if d["ambiguous"] else 0)
     head = b"DSPD" + struct.pack("<HHqqQBBBBI", d["version"], 408, d["frame_timestamp_ns"], d["send_time_ns"],
-                                 d["sequence"], STATES[d["state"]], SOURCES[d["pose_source"]], flags, 0, d["n_leds"])
+                                 d["frame_sequence"], STATES[d["state"]], SOURCES[d["pose_source"]], flags, 0, d["n_leds"])
     body = struct.pack("<9d", *[nan_if_none(d[name]) for name in POSE])
     body += struct.pack("<d", nan_if_none(d["identity_confidence"]))
     covariance = d["covariance"] or [None] * 36
@@ -90,7 +90,7 @@ def main():
     d["version"] = 7
     write("refused-version.json", json_form(d))
     d = tracking()
-    del d["sequence"]
+    del d["frame_sequence"]
     write("refused-missing-field.json", json_form(d))
     write("refused-malformed.json", json_form(tracking())[:-9])
     d = tracking()

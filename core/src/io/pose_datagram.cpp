@@ -211,7 +211,7 @@ QByteArray encodePoseDatagramJson(const PoseDatagram& d) {
                    {"version", d.version},
                    {"frame_timestamp_ns", static_cast<qint64>(d.frame_timestamp_ns)},
                    {"send_time_ns", static_cast<qint64>(d.send_time_ns)},
-                   {"sequence", static_cast<qint64>(d.sequence)},
+                   {"frame_sequence", static_cast<qint64>(d.sequence)},
                    {"state", QString::fromStdString(toString(d.state))},
                    {"single_frame", d.single_frame},
                    {"pose_valid", d.pose_valid},
@@ -331,7 +331,7 @@ Result<PoseDatagram> decodePoseDatagramJson(const QByteArray& bytes) {
   auto send_time = fields.integer("send_time_ns", kMin, kMax);
   if (!send_time) return send_time.status();
   d.send_time_ns = send_time.value();
-  auto sequence = fields.integer("sequence", 0, kMax);
+  auto sequence = fields.integer("frame_sequence", 0, kMax);
   if (!sequence) return sequence.status();
   d.sequence = static_cast<std::uint64_t>(sequence.value());
   auto state = fields.string("state");

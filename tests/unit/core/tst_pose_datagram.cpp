@@ -374,7 +374,7 @@ void TestPoseDatagram::jsonRefusals_data() {
   QJsonObject mistyped = jsonOf(tracking());
   mistyped["x_m"] = "seven";
   QJsonObject fraction = jsonOf(tracking());
-  fraction["sequence"] = 1.5;
+  fraction["frame_sequence"] = 1.5;
   QJsonObject negative = jsonOf(tracking());
   negative["n_leds"] = -1;
   QJsonObject flag = jsonOf(tracking());
@@ -388,7 +388,7 @@ void TestPoseDatagram::jsonRefusals_data() {
   QTest::newRow("unknown state") << jsonBytes(state) << "'state'";
   QTest::newRow("unknown source") << jsonBytes(source) << "'pose_source'";
   QTest::newRow("mistyped number") << jsonBytes(mistyped) << "'x_m' must be a number or null";
-  QTest::newRow("fractional integer") << jsonBytes(fraction) << "'sequence' must be a whole number";
+  QTest::newRow("fractional integer") << jsonBytes(fraction) << "'frame_sequence' must be a whole number";
   QTest::newRow("negative count") << jsonBytes(negative) << "'n_leds'";
   QTest::newRow("number for a flag") << jsonBytes(flag) << "'pose_valid' must be true or false";
   QTest::newRow("short covariance") << jsonBytes(covariance) << "'covariance'";
