@@ -41,6 +41,7 @@ class TestPluginRegistry final : public QObject {
   void metadataChecks();
   void hintChecks_data();
   void hintChecks();
+  void outputKindDeclaresItsInterface();
   void metadataOnlyParameterReachesEveryHost();
   void missingDirectoryIsReported();
   void defaultDirectoryIsBesideTheExecutable();
@@ -183,6 +184,21 @@ void TestPluginRegistry::hintChecks() {
     QVERIFY(!info);
     QVERIFY2(QString::fromStdString(info.error()).contains(reason), info.error().c_str());
   }
+}
+
+// The output kind: its own kind string and interface id, checked like every other kind's.
+void TestPluginRegistry::outputKindDeclaresItsInterface() {
+  QVERIFY(pluginKindFromString("output") == PluginKind::Output);
+  QCOMPARE(toString(PluginKind::Output), std::string("output"));
+  QCOMPARE(interfaceIdFor(PluginKind::Output), std::string(DOCKSIGHT_POSE_OUTPUT_IID));
+  const QByteArray meta = R"({"id": "sink", "kind": "output", "version": "1.0.0", "api_version": 2, "description": "d"})";
+  const auto info = pluginInfoFromMetadata(qtMetadata(DOCKSIGHT_POSE_OUTPUT_IID, meta), "x.so");
+  QVERIFY2(info, info.isOk() ? "" : info.error().c_str());
+  QVERIFY(info->kind == PluginKind::Output);
+  const auto wrong = pluginInfoFromMetadata(qtMetadata(DOCKSIGHT_POSE_FILTER_IID, meta), "x.so");
+  QVERIFY(!wrong);
+  QVERIFY2(QString::fromStdString(wrong.error()).contains("output plugin must declare 'org.docksight.PoseOutput/1'"),
+           wrong.error().c_str());
 }
 
 // A parameter written only into a plugin's metadata (the fixture's code never names

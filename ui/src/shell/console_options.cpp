@@ -17,10 +17,6 @@ void addConsoleOptions(QCommandLineParser& parser) {
   parser.addOption({"summary", "Prints a line of tracker state and pose to stdout every second."});
 }
 
-core::Status applyParameterAssignment(core::Configuration& configuration, const QString& assignment) {
-  return core::applyParameterAssignment(configuration, assignment);
-}
-
 std::string consoleDefaultsPath() { return core::defaultResourceDirectory() + "/config/console.json"; }
 
 core::Result<core::Configuration> consoleDefaultConfiguration() {
@@ -34,7 +30,7 @@ core::Result<ConsoleOptions> consoleOptionsFrom(const QCommandLineParser& parser
   options.configuration = std::move(configuration).value();
   auto& config = options.configuration;
   for (const QString& assignment : parser.values("set"))
-    if (auto s = applyParameterAssignment(config, assignment); !s) return s;
+    if (auto s = core::applyParameterAssignment(config, assignment); !s) return s;
   if (parser.isSet("screenshot")) {
     const QString path = parser.value("screenshot");
     if (path.isEmpty()) return core::Status::error("--screenshot needs a file name");

@@ -31,7 +31,7 @@ std::string consoleDefaultsPath();
 // The default configuration with the console's defaults over it.
 core::Result<core::Configuration> consoleDefaultConfiguration();
 
-// "owner.name=value": the value is a JSON number, true/false, or else a string.
-core::Status applyParameterAssignment(core::Configuration& configuration, const QString& assignment);
+// --set "owner.name=value" is core::applyParameterAssignment (docksight/cli_options.hpp),
+// shared with docksight-cli.
 
 }  // namespace docksight::ui
