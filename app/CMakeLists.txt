@@ -10,6 +10,7 @@ add_executable(docksight-cli
   cli/command_eval.cpp
   cli/command_record.cpp
   cli/command_compare.cpp
+  cli/command_listen.cpp
   cli/output_paths.cpp
   cli/output_paths.hpp)
 target_link_libraries(docksight-cli PRIVATE docksight::core)

@@ -11,5 +11,6 @@ int runProcessCommand(const QStringList& arguments);
 int runEvalCommand(const QStringList& arguments);
 int runRecordCommand(const QStringList& arguments);
 int runCompareCommand(const QStringList& arguments);
+int runListenCommand(const QStringList& arguments);
 
 }  // namespace docksight::cli

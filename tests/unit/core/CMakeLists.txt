@@ -13,3 +13,7 @@ target_compile_definitions(tst_plugin_registry PRIVATE
 add_dependencies(tst_plugin_registry docksight_fixture_plugins)
 docksight_add_qtest(tst_recording_writer SOURCES tst_recording_writer.cpp)
 docksight_add_qtest(tst_results_comparison SOURCES tst_results_comparison.cpp)
+# The pose datagram; it also reads the fuzz seeds written from README's byte layout.
+docksight_add_qtest(tst_pose_datagram SOURCES tst_pose_datagram.cpp)
+target_compile_definitions(tst_pose_datagram PRIVATE
+  DOCKSIGHT_POSE_DATAGRAM_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/pose_datagram")
