@@ -10,6 +10,7 @@ add_library(docksight_core SHARED
   src/parameters.cpp
   src/plugin_registry.cpp
   src/pose.cpp
+  src/source_health.cpp
   src/stop_signals.cpp
   src/tracker_state.cpp
   src/uuv_model.cpp

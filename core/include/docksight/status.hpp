@@ -14,6 +14,9 @@ enum class StatusCode {
   Error,
   EndOfStream,  // a finite source (file, sequence) has no more frames
   Timeout,      // nothing arrived in time; trying again may succeed
+  // A live source lost its device (it stopped answering); the source keeps trying to reopen
+  // it, so grabbing again may succeed once the device is back.
+  Disconnected,
 };
 
 class [[nodiscard]] Status final {
@@ -22,6 +25,7 @@ class [[nodiscard]] Status final {
   static Status error(std::string message) { return Status{StatusCode::Error, std::move(message)}; }
   static Status endOfStream() { return Status{StatusCode::EndOfStream, "end of stream"}; }
   static Status timeout(std::string message) { return Status{StatusCode::Timeout, std::move(message)}; }
+  static Status disconnected(std::string message) { return Status{StatusCode::Disconnected, std::move(message)}; }
 
   bool isOk() const { return code_ == StatusCode::Ok; }
   explicit operator bool() const { return isOk(); }

@@ -12,6 +12,7 @@
 #include "docksight/frame.hpp"
 #include "docksight/interfaces/plugin_context.hpp"
 #include "docksight/parameters.hpp"
+#include "docksight/source_health.hpp"
 #include "docksight/status.hpp"
 #include "docksight/uuv_model.hpp"
 
@@ -42,8 +43,12 @@ class FrameSource {
   virtual void close() = 0;
 
   // The next frame; Status EndOfStream at the end of a recording, Timeout when a live source
-  // delivered nothing in time.
+  // delivered nothing in time, Disconnected when its device stopped answering (a source that
+  // reconnects by itself then keeps returning Disconnected, promptly, until it is back).
   virtual Result<FramePtr> grab() = 0;
+  // Read on the thread that calls grab(), after it. Sources that keep no health need not
+  // override it.
+  virtual SourceHealth health() const { return {}; }
 
   virtual SourceCapabilities capabilities() const = 0;
   // Requests exposure/gain for later frames; the applied value (cameras quantise) is read
