@@ -215,8 +215,9 @@ int runEvalCommand(const QStringList& arguments) {
                    result->frame_problem.c_str());
       return 1;
     }
+    if (!result->frame) continue;  // no frame in time: nothing to score
     ++processed;
-    if (!result->frame || !result->frame->truth) continue;
+    if (!result->frame->truth) continue;
     statistics.add(result->frame->truth->pose, result->measurement.value_or(core::PoseSolution{}));
     detection.add(result.value(), radius_px);
   }

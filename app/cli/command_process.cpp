@@ -149,6 +149,7 @@ int runProcessCommand(const QStringList& arguments) {
     }
     for (const auto& event : result->events)
       std::fprintf(stderr, "[frame %llu] %s\n", static_cast<unsigned long long>(result->sequence), event.c_str());
+    if (!result->frame) continue;  // a live source gave no frame in time: nothing to write, the tracker saw the gap
     if (!result->frame_problem.empty()) {
       std::fprintf(stderr, "process: frame %llu: %s\n", static_cast<unsigned long long>(result->sequence),
                    result->frame_problem.c_str());

@@ -190,9 +190,15 @@ Result<FrameResult> Pipeline::step() {
   if (!components_.source) return Status::error("the pipeline has no source");
   if (!started_)
     if (auto s = start(); !s) return s;
+  const auto grabbed_at = std::chrono::steady_clock::now();
   auto frame = components_.source.instance->grab();
-  if (!frame) return frame.status();
-  FrameResult result = process(frame.value());
+  const SourceHealth health = components_.source.instance->health();
+  const std::vector<std::string> health_events = healthChangeEvents(components_.source.id, source_health_, health);
+  source_health_ = health;
+  const StatusCode code = frame.status().code();
+  if (!frame && code != StatusCode::Timeout && code != StatusCode::Disconnected) return frame.status();
+  FrameResult result = frame ? process(frame.value()) : processMissingFrame(frame.error(), frameTimeAt(grabbed_at));
+  result.events.insert(result.events.begin(), health_events.begin(), health_events.end());
   if (auto s = applySourceCommands(takeSourceCommands()); !s) result.events.push_back(s.message());
   return result;
 }
@@ -259,6 +265,13 @@ TrackerState Pipeline::trackerState() const { return tracker_->state(); }
 FrameResult Pipeline::process(const FramePtr& frame) {
   FrameResult result;
   if (!acquire(frame, result)) return result;
+  last_sequence_ = frame->sequence;
+  last_frame_ns_ = frame->timestamp_ns;
+  last_frame_processed_ = std::chrono::steady_clock::now();
+  last_exposure_us_ = frame->exposure_us;
+  last_gain_db_ = frame->gain_db;
+  last_image_size_ = frame->image.size();
+  frame_missing_ = false;
   // No exception leaves a frame: a plugin that throws, or memory that runs out, fails this
   // frame with the reason and the next frame starts afresh.
   try {
@@ -268,6 +281,36 @@ FrameResult Pipeline::process(const FramePtr& frame) {
     result.events.push_back("frame " + std::to_string(frame->sequence) + ": " + result.frame_problem);
   }
   return result;
+}
+
+FrameResult Pipeline::processMissingFrame(const std::string& why, std::int64_t time_ns) {
+  FrameResult result;
+  // The tracker's clock never runs backwards, even when the caller's estimate does.
+  time_ns = std::max({time_ns, last_frame_ns_, last_missing_ns_});
+  last_missing_ns_ = time_ns;
+  result.sequence = last_sequence_;
+  result.timestamp_ns = time_ns;
+  result.exposure_us = last_exposure_us_;
+  result.gain_db = last_gain_db_;
+  result.state = tracker_->state();
+  if (!frame_missing_) result.events.push_back("no frame after frame " + std::to_string(last_sequence_) + ": " + why);
+  frame_missing_ = true;
+  StageLog log(result);
+  result.single_frame = settings_.mode == PipelineMode::SingleFrame;
+  if (result.single_frame) return result;  // nothing carries over from frame to frame
+  try {
+    track(static_cast<double>(time_ns) * 1e-9, last_exposure_us_, last_image_size_, result, log);
+  } catch (const std::exception& e) {
+    result.events.push_back(std::string("tracking without a frame failed: ") + e.what());
+  }
+  return result;
+}
+
+std::int64_t Pipeline::frameTimeAt(std::chrono::steady_clock::time_point when) const {
+  if (last_frame_processed_ == std::chrono::steady_clock::time_point{})
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(when.time_since_epoch()).count();
+  const auto elapsed = std::chrono::duration_cast<std::chrono::nanoseconds>(when - last_frame_processed_).count();
+  return last_frame_ns_ + std::max<std::int64_t>(elapsed, 0);
 }
 
 void Pipeline::runStages(const FramePtr& frame, FrameResult& result) {
@@ -285,7 +328,7 @@ void Pipeline::runStages(const FramePtr& frame, FrameResult& result) {
   if (single_frame) {
     identification_->reset();  // a single frame is identified on its own
   } else {
-    track(*frame, result, log);
+    track(frame->timestamp_s(), frame->exposure_us, frame->image.size(), result, log);
   }
   IdentifierInput identification;
   identification.frame = frame.get();
@@ -343,24 +386,25 @@ DetectorInput Pipeline::detectorInputFor(const Frame& frame) const {
 
 // Track: the tracker's state, its confirmed LEDs and what it asks for next (windows, exposure,
 // the stage schedule's parameters).
-void Pipeline::track(const Frame& frame, FrameResult& result, StageLog& log) {
+void Pipeline::track(double frame_time_s, double applied_exposure_us, cv::Size image_size, FrameResult& result,
+                     StageLog& log) {
   TrackerOutput tracked;
   {
     auto timer = log.time("track");
     TrackerInput input;
-    input.frame_time_s = frame.timestamp_s();
+    input.frame_time_s = frame_time_s;
     input.detections = &result.detections;
-    input.applied_exposure_us = frame.exposure_us;
+    input.applied_exposure_us = applied_exposure_us;
     input.exposure_min_us = capabilities_.exposure_min_us;
     input.exposure_max_us = capabilities_.exposure_max_us;
     input.exposure_control = capabilities_.exposure_control && exposure_mode_ == ExposureMode::Auto;
     if (last_pose_) input.range_m = last_pose_->range_m();
     input.led_count = components_.uuv.leds.size();
-    input.image_size_px = frame.image.size();
+    input.image_size_px = image_size;
     // Active search: the recent pose says where the LEDs are (the UUV moves a few pixels a
     // frame; the tracker's search radius covers that).
     if (search_pose_ && tracker_->settings().search_radius_px > 0.0 &&
-        frame.timestamp_s() - search_pose_time_s_ <= settings_.search_pose_max_age_s)
+        frame_time_s - search_pose_time_s_ <= settings_.search_pose_max_age_s)
       input.expected_led_px = expectedLedPixels(*search_pose_, components_.uuv, components_.camera,
                                                 settings_.search_hull_margin_m, settings_.search_image_margin_px);
     tracked = tracker_->update(input);

@@ -73,6 +73,7 @@ void PipelineRunner::runCommand(const std::function<Status(Pipeline&)>& command)
 
 void PipelineRunner::acquisitionLoop() {
   RateMeter rate;
+  SourceHealth health;
   while (!stopping_) {
     SourceCommands commands;
     {
@@ -90,14 +91,35 @@ void PipelineRunner::acquisitionLoop() {
       // A source's failure, however it fails, ends acquisition with its reason.
       frame = Status::error(std::string("the source failed: ") + e.what());
     }
-    if (!frame && frame.status().code() != StatusCode::EndOfStream) {
+    const auto grabbed_at = Clock::now();
+    const SourceHealth now_health = pipeline_->source()->health();
+    std::vector<std::string> health_events = healthChangeEvents(pipeline_->sourceId(), health, now_health);
+    health = now_health;
+    {
+      std::lock_guard lock(result_mutex_);
+      counters_.source = health;
+    }
+    if (!health_events.empty()) {
+      std::lock_guard lock(frame_mutex_);
+      source_events_.insert(source_events_.end(), health_events.begin(), health_events.end());
+    }
+    const StatusCode code = frame.status().code();
+    if (!frame && code != StatusCode::EndOfStream) {
       {
         std::lock_guard lock(result_mutex_);
         ++counters_.acquisition_errors;
       }
       // No frame carries this reason; the signal does (queued, so a view never misses it).
       Q_EMIT sourceFailed(QString::fromStdString(frame.error()));
-      if (frame.status().code() == StatusCode::Timeout) continue;
+      if (code == StatusCode::Timeout || code == StatusCode::Disconnected) {
+        // Time passed without a frame: the tracker must hear of it to go Lost on time.
+        {
+          std::lock_guard lock(frame_mutex_);
+          missing_frame_ = std::make_pair(frame.error(), grabbed_at);
+        }
+        frame_ready_.notify_one();
+        continue;
+      }
     }
     if (!frame) {
       {
@@ -126,12 +148,18 @@ void PipelineRunner::processingLoop() {
   RateMeter rate;
   while (true) {
     FramePtr frame;
+    std::optional<std::pair<std::string, Clock::time_point>> missing;
+    std::vector<std::string> source_events;
     {
       std::unique_lock lock(frame_mutex_);
-      frame_ready_.wait(lock, [this] { return waiting_frame_ || source_done_ || stopping_; });
+      frame_ready_.wait(lock, [this] { return waiting_frame_ || missing_frame_ || source_done_ || stopping_; });
       if (stopping_ || (!waiting_frame_ && source_done_)) return;
       frame = std::move(waiting_frame_);
       waiting_frame_.reset();
+      // A frame that came after the gap makes the gap's note moot.
+      if (!frame) missing = std::move(missing_frame_);
+      missing_frame_.reset();
+      source_events.swap(source_events_);
     }
     std::deque<std::function<Status(Pipeline&)>> commands;
     {
@@ -141,7 +169,10 @@ void PipelineRunner::processingLoop() {
     for (auto& command : commands) runCommand(command);
 
     const auto started = Clock::now();
-    auto result = std::make_shared<FrameResult>(pipeline_->process(frame));
+    auto result = std::make_shared<FrameResult>(
+        frame ? pipeline_->process(frame)
+              : pipeline_->processMissingFrame(missing->first, pipeline_->frameTimeAt(missing->second)));
+    result->events.insert(result->events.begin(), source_events.begin(), source_events.end());
     {
       const SourceCommands wanted = pipeline_->takeSourceCommands();
       std::lock_guard lock(commands_mutex_);
@@ -155,9 +186,13 @@ void PipelineRunner::processingLoop() {
       std::lock_guard lock(result_mutex_);
       latest_ = result;
       values_ = std::move(values);
-      ++counters_.frames_processed;
+      if (frame) {
+        ++counters_.frames_processed;
+        counters_.processing_fps = rate.tick();
+      } else {
+        ++counters_.frames_missing;
+      }
       if (!result->frame_problem.empty()) ++counters_.frames_refused;
-      counters_.processing_fps = rate.tick();
       counters_.last_latency_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
       counters_.stage_us.clear();
       for (const auto& timing : result->timings) counters_.stage_us[timing.stage] = timing.duration_us;

@@ -11,6 +11,7 @@
 
 #include "docksight/io/model_files.hpp"
 #include "docksight/pipeline/pipeline.hpp"
+#include "docksight/tracking/tracker.hpp"
 #include "shipped_configuration.hpp"
 
 using namespace docksight::core;
@@ -337,6 +338,56 @@ class TestPipeline final : public QObject {
     QVERIFY(rig.pipeline->setParameter(owner.toStdString(), name.toStdString(),
                                        std::get<double>(findSpec(*rig.pipeline->schemaOf(owner.toStdString()),
                                                                  name.toStdString())->default_value)));
+  }
+
+  // A source that stops delivering (timeout, disconnection): each missing frame tells the
+  // tracker that time passed without LEDs, so that it goes Lost after its own lost_after_s of
+  // frame time; the results have no frame, carry the last sequence and the time given, and say
+  // why once. Frames coming back are tracked again.
+  void missingFramesTakeTheTrackerToLost() {
+    Rig rig(configurationWith());
+    QVERIFY(rig.runToTracking());
+    const FrameResult last = rig.step();
+    QVERIFY(last.state == TrackerState::Tracking);
+    const double lost_after_s = rig.pipeline->tracker().settings().lost_after_s;
+    const std::int64_t step_ns = 50'000'000;
+    std::optional<double> lost_after_gap_s;
+    int why_events = 0;
+    for (int i = 1; i <= 100 && !lost_after_gap_s; ++i) {
+      const std::int64_t time_ns = last.timestamp_ns + i * step_ns;
+      const FrameResult missing = rig.pipeline->processMissingFrame("camera 'cam' is disconnected", time_ns);
+      QVERIFY(!missing.frame);
+      QCOMPARE(missing.sequence, last.sequence);
+      QCOMPARE(missing.timestamp_ns, time_ns);
+      QVERIFY(missing.detections.empty());
+      for (const auto& event : missing.events)
+        why_events += QString::fromStdString(event).contains("camera 'cam' is disconnected");
+      if (missing.state == TrackerState::Lost) lost_after_gap_s = static_cast<double>(time_ns - last.timestamp_ns) * 1e-9;
+      else QVERIFY(missing.state == TrackerState::Tracking);
+    }
+    QVERIFY2(lost_after_gap_s, "the tracker never went Lost without frames");
+    QVERIFY(*lost_after_gap_s >= lost_after_s - 1e-6);
+    QVERIFY(*lost_after_gap_s <= lost_after_s + step_ns * 1e-9 + 1e-6);
+    QCOMPARE(why_events, 1);  // said once, not on every missing frame
+    // The clock of missing frames never runs backwards, whatever the caller estimates.
+    const FrameResult early = rig.pipeline->processMissingFrame("again", last.timestamp_ns);
+    QVERIFY(early.timestamp_ns >= last.timestamp_ns + step_ns);
+    // Frames again, later than the gap: tracked again.
+    rig.next_frame += static_cast<std::uint64_t>(std::ceil((*lost_after_gap_s + 0.1) / kFramePeriodS));
+    bool tracking = false;
+    for (int i = 0; i < 100 && !tracking; ++i) tracking = rig.step().state == TrackerState::Tracking;
+    QVERIFY(tracking);
+  }
+
+  // In single-frame mode no tracker runs: a missing frame changes no state.
+  void missingFrameInSingleFrameModeKeepsNoState() {
+    Rig rig(configurationWith());
+    QVERIFY(rig.pipeline->setParameter("pipeline", "mode", std::string("single_frame")));
+    rig.step();
+    const FrameResult missing = rig.pipeline->processMissingFrame("timeout", 5'000'000'000);
+    QVERIFY(missing.single_frame);
+    QVERIFY(!missing.frame);
+    QVERIFY(missing.state == rig.pipeline->trackerState());
   }
 
   // Leaving Tracking: the next pose is a cold start; identifier and filter forget.

@@ -7,6 +7,7 @@
 // exposure and gain it wants applied are read with takeSourceCommands() by whoever drives the
 // source (step() here, the acquisition thread in PipelineRunner), so that only one thread ever
 // talks to a camera.
+#include <chrono>
 #include <map>
 #include <memory>
 #include <optional>
@@ -87,12 +88,22 @@ class Pipeline final {
   Status start();
   void stop();
 
-  // Grabs one frame, processes it and applies the resulting commands to the source.
+  // Grabs one frame, processes it and applies the resulting commands to the source. A source
+  // that timed out or lost its device gives processMissingFrame()'s result (no frame), so
+  // that the tracker sees the time pass; the source's health changes are events.
   Result<FrameResult> step();
   // Runs every stage on one frame. Never throws; a failing stage adds an event and the later
   // stages see its absence. A frame no stage can use (unreadable, or another size than the
   // camera model) is skipped with the reason in FrameResult::frame_problem.
   FrameResult process(const FramePtr& frame);
+  // Time passes without a frame (the source timed out or is disconnected, for `why`): the
+  // tracker runs with no detections at `time_ns` on the frames' clock, so that its own loss
+  // timing moves it to Lost and on. The result has no frame, the last frame's sequence, this
+  // time, the state and, on the first missing frame after a delivered one, an event with `why`.
+  FrameResult processMissingFrame(const std::string& why, std::int64_t time_ns);
+  // The frames' clock at the steady-clock moment `when`, from the last processed frame's
+  // stamp and the time elapsed since it was processed (a missing frame has no stamp of its own).
+  std::int64_t frameTimeAt(std::chrono::steady_clock::time_point when) const;
   // The exposure/gain the last process() wants the source to apply (once; then cleared).
   SourceCommands takeSourceCommands();
   // Applies `commands` to the source; returns why it failed. The source's applied values are
@@ -119,6 +130,7 @@ class Pipeline final {
   const CameraModel& camera() const { return components_.camera; }
   const UuvModel& uuv() const { return components_.uuv; }
   FrameSource* source() { return components_.source.instance.get(); }
+  const std::string& sourceId() const { return components_.source.id; }
   const SourceCapabilities& sourceCapabilities() const { return capabilities_; }
   std::vector<std::string> detectorIds() const;
   const std::string& solverId() const { return components_.solver.id; }
@@ -137,7 +149,8 @@ class Pipeline final {
   bool acquire(const FramePtr& frame, FrameResult& result) const;
   void runStages(const FramePtr& frame, FrameResult& result);
   DetectorInput detectorInputFor(const Frame& frame) const;
-  void track(const Frame& frame, FrameResult& result, StageLog& log);
+  void track(double frame_time_s, double applied_exposure_us, cv::Size image_size, FrameResult& result,
+             StageLog& log);
   std::vector<std::size_t> identificationCandidates(const FrameResult& result) const;
   std::optional<Pose> priorPose() const;
 
@@ -165,6 +178,16 @@ class Pipeline final {
   double search_pose_time_s_ = 0.0;
   TrackerState last_state_ = TrackerState::Initializing;
   bool started_ = false;
+  // The last processed frame: what a missing frame carries on from.
+  std::uint64_t last_sequence_ = 0;
+  std::int64_t last_frame_ns_ = 0;
+  std::chrono::steady_clock::time_point last_frame_processed_{};
+  double last_exposure_us_ = 0.0;
+  double last_gain_db_ = 0.0;
+  cv::Size last_image_size_{};
+  bool frame_missing_ = false;  // since the last delivered frame
+  std::int64_t last_missing_ns_ = 0;
+  SourceHealth source_health_;  // step()'s last reading
 };
 
 std::string toString(ExposureMode mode);

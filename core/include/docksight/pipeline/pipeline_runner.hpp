@@ -5,12 +5,16 @@
 // dropped; when a view falls behind, it simply reads the newest result. Nothing here waits for
 // a view. Threads stop cooperatively.
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <utility>
+#include <vector>
 #include <string>
 #include <thread>
 
@@ -26,12 +30,14 @@ struct RunnerCounters final {
   std::uint64_t frames_acquired = 0;
   std::uint64_t frames_processed = 0;
   std::uint64_t frames_dropped = 0;     // replaced before processing reached them
-  std::uint64_t acquisition_errors = 0; // the source failed or timed out
+  std::uint64_t acquisition_errors = 0; // the source failed, timed out or was disconnected
+  std::uint64_t frames_missing = 0;     // results without a frame (time passed, none came)
   std::uint64_t frames_refused = 0;     // frames no stage could use (FrameResult::frame_problem)
   double acquisition_fps = 0.0;         // over the last second of wall time
   double processing_fps = 0.0;
   double last_latency_us = 0.0;         // grab to published, last frame
   std::map<std::string, double> stage_us;  // last frame's stage timings
+  SourceHealth source;                  // the source's own health, read after each grab
 };
 
 // A FrameResult event kept by the runner, so that a view that skipped frames still learns of
@@ -89,8 +95,9 @@ class PipelineRunner final : public QObject {
   void resultAvailable();
   // The source ended (end of a recording) or failed; the runner has stopped acquiring.
   void sourceFinished(const QString& reason);
-  // The source failed, or timed out, with the reason. A failure then ends acquisition
-  // (sourceFinished); a timeout does not.
+  // The source failed, timed out or is disconnected, with the reason. A failure then ends
+  // acquisition (sourceFinished); a timeout or a disconnection does not: the tracker is told
+  // that time passed without a frame (Pipeline::processMissingFrame) and grabbing goes on.
   void sourceFailed(const QString& reason);
   void commandFailed(const QString& message);
 
@@ -113,6 +120,10 @@ class PipelineRunner final : public QObject {
   std::condition_variable frame_ready_;
   FramePtr waiting_frame_;
   bool source_done_ = false;
+  // A grab that gave no frame, for the processing thread: why, and when (the newest wins).
+  std::optional<std::pair<std::string, std::chrono::steady_clock::time_point>> missing_frame_;
+  // Source health changes, for the next result's events.
+  std::vector<std::string> source_events_;
 
   std::mutex commands_mutex_;
   std::deque<std::function<Status(Pipeline&)>> commands_;
