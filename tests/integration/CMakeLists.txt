@@ -21,6 +21,14 @@ if(DOCKSIGHT_PLUGIN_ARAVIS)
   pkg_check_modules(ARAVIS_TEST REQUIRED IMPORTED_TARGET aravis-0.8)
   docksight_add_qtest(tst_aravis_source SOURCES tst_aravis_source.cpp LIBRARIES PkgConfig::ARAVIS_TEST TIMEOUT 120)
   add_dependencies(tst_aravis_source docksight_source_aravis)
+  # The source's pixel conversion on synthetic Bayer mosaics.
+  docksight_add_qtest(tst_aravis_image SOURCES tst_aravis_image.cpp LIBRARIES docksight_aravis_image)
+  # Camera loss: arv-fake-gv-camera-0.8 started, killed by its PID and restarted by the test.
+  docksight_add_qtest(tst_aravis_camera_loss SOURCES tst_aravis_camera_loss.cpp LIBRARIES PkgConfig::ARAVIS_TEST
+    TIMEOUT 240)
+  add_dependencies(tst_aravis_camera_loss docksight_source_aravis docksight_detector_threshold)
+  # Both fake cameras answer on 127.0.0.1's GigE Vision port: never at the same time.
+  set_tests_properties(tst_aravis_source tst_aravis_camera_loss PROPERTIES RESOURCE_LOCK aravis_fake_camera_127_0_0_1)
 endif()
 
 # The pipeline in closed loop with the simulator (tracker states, exposure control).

@@ -1,6 +1,7 @@
 // The aravis source against Aravis's fake GigE Vision camera on 127.0.0.1, run in this process:
-// frames arrive with the camera's size and format, exposure and gain commands are applied and
-// read back, and the lifecycle can be repeated.
+// frames arrive with the camera's size and format (Bayer demosaiced to BGR), exposure and gain
+// commands are applied and read back, the GigE packet size is negotiated or fixed, the
+// lifecycle can be repeated, and errors end with Aravis's own message.
 #include <arv.h>
 
 #include <QtTest>
@@ -18,9 +19,13 @@ class TestAravisSource final : public QObject {
   void grabsFramesFromTheFakeCamera();
   void exposureAndGainAreReadBack();
   void missingCameraIsAClearError();
+  void bayerFramesAreDemosaicedToBgr();
+  void packetSizeIsNegotiatedOrFixed();
+  void healthCountsTheFrames();
 
  private:
-  std::unique_ptr<FrameSource> openSource(const std::string& device);
+  std::unique_ptr<FrameSource> openSource(const std::string& device, ParameterSet extra = {});
+  std::uint32_t cameraPacketSize() const;
   ArvGvFakeCamera* fake_ = nullptr;
   std::unique_ptr<PluginRegistry> registry_;
 };
@@ -40,12 +45,13 @@ void TestAravisSource::cleanupTestCase() {
   arv_shutdown();
 }
 
-std::unique_ptr<FrameSource> TestAravisSource::openSource(const std::string& device) {
+std::unique_ptr<FrameSource> TestAravisSource::openSource(const std::string& device, ParameterSet extra) {
   auto source = registry_->createSource("aravis");
   if (!source) return nullptr;
   ParameterSet parameters;
   parameters.set("device", device);
   parameters.set("exposure_us", 2000.0);
+  parameters.merge(extra);
   if (!source.value()->configure(parameters)) return nullptr;
   return std::move(source).value();
 }
@@ -104,8 +110,84 @@ void TestAravisSource::missingCameraIsAClearError() {
   const Status opened = source->open();
   QVERIFY(!opened);
   QVERIFY2(QString::fromStdString(opened.message()).contains("no-such-camera-serial"), opened.message().c_str());
+  // Our context, then Aravis's own message after it ("...: Device '...' not found").
+  const QString message = QString::fromStdString(opened.message());
+  QVERIFY2(message.startsWith("cannot open camera 'no-such-camera-serial': "), opened.message().c_str());
+  QVERIFY2(message.section(": ", 1).contains("not found", Qt::CaseInsensitive), opened.message().c_str());
   QVERIFY(!source->start());
   QVERIFY(!source->grab());
+}
+
+// The fake camera offers BayerRG8 (and the other three): frames come as BGR, 8 significant
+// bits, the camera model says Bgr8, and every stage can take them.
+void TestAravisSource::bayerFramesAreDemosaicedToBgr() {
+  ParameterSet bayer;
+  bayer.set("pixel_format", std::string("bayer_rg8"));
+  auto source = openSource("127.0.0.1", bayer);
+  QVERIFY(source);
+  const Status opened = source->open();
+  QVERIFY2(opened, opened.message().c_str());
+  QVERIFY(source->cameraModel().pixel_format == PixelFormat::Bgr8);
+  QVERIFY(source->start());
+  auto frame = source->grab();
+  QVERIFY2(frame, frame.isOk() ? "" : frame.error().c_str());
+  QCOMPARE(frame.value()->image.type(), CV_8UC3);
+  QCOMPARE(frame.value()->significant_bits, 8);
+  QCOMPARE(frame.value()->image.cols, source->cameraModel().width_px);
+  QVERIFY(frameProblem(*frame.value()).empty());
+  source->close();
+}
+
+// GigE Vision's stream channel 0 packet size register (GVBS SCPS0, low 16 bits), as the camera
+// holds it.
+std::uint32_t TestAravisSource::cameraPacketSize() const {
+  guint32 value = 0;
+  if (!arv_fake_camera_read_register(arv_gv_fake_camera_get_fake_camera(fake_), 0x0d04, &value)) return 0;
+  return value & 0xffffu;
+}
+
+void TestAravisSource::packetSizeIsNegotiatedOrFixed() {
+  {
+    auto source = openSource("127.0.0.1");
+    QVERIFY(source);
+    const Status opened = source->open();
+    QVERIFY2(opened, opened.message().c_str());
+    const std::uint32_t negotiated = cameraPacketSize();
+    qInfo("negotiated packet size: %u bytes", negotiated);
+    // Sane: at least GigE Vision's minimum datagram and at most a jumbo frame.
+    QVERIFY2(negotiated >= 576 && negotiated <= 16384, qPrintable(QString::number(negotiated)));
+    QVERIFY(source->start());
+    QVERIFY(source->grab());  // and frames still arrive with it
+    source->close();
+  }
+  ParameterSet fixed;
+  fixed.set("packet_size_bytes", 1400);
+  auto source = openSource("127.0.0.1", fixed);
+  QVERIFY(source);
+  const Status opened = source->open();
+  QVERIFY2(opened, opened.message().c_str());
+  QCOMPARE(cameraPacketSize(), std::uint32_t{1400});
+  QVERIFY(source->start());
+  QVERIFY(source->grab());
+  // Fixed at open: not changed live.
+  ParameterSet other;
+  other.set("packet_size_bytes", 1500);
+  QVERIFY(!source->configure(other));
+  source->close();
+}
+
+void TestAravisSource::healthCountsTheFrames() {
+  auto source = openSource("127.0.0.1");
+  QVERIFY(source);
+  QVERIFY(source->open());
+  QVERIFY(source->start());
+  for (int i = 0; i < 4; ++i) QVERIFY(source->grab());
+  const SourceHealth health = source->health();
+  QVERIFY(health.reported);
+  QVERIFY(health.connected);
+  QCOMPARE(health.frames, std::uint64_t{4});
+  QCOMPARE(health.reconnects, std::uint64_t{0});
+  source->close();
 }
 
 QTEST_GUILESS_MAIN(TestAravisSource)
