@@ -27,7 +27,10 @@ std::string summaryLine(const core::FrameResult& result, const core::RunnerCount
                 core::toString(result.state).c_str(), result.tracks.size(), result.identifiedLedCount(), pose_text,
                 result.exposure_us, counters.acquisition_fps, counters.processing_fps, view_fps,
                 static_cast<unsigned long long>(counters.frames_dropped));
-  return line;
+  std::string text = line;
+  if (!result.frame) text += "  (no frame)";
+  if (counters.source.reported || !counters.source.connected) text += "  source " + core::healthSummary(counters.source);
+  return text;
 }
 
 }  // namespace docksight::ui

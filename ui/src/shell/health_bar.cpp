@@ -31,7 +31,11 @@ void HealthBar::showCounters(const core::RunnerCounters& counters, double view_f
                       .arg(counters.frames_dropped)
                       .arg(errors)
                       .arg(counters.last_latency_us / 1000.0, 0, 'f', 1));
-  rates_->setStyleSheet(dropping || errors > 0 ? QStringLiteral("color: #d03030") : QString());
+  // A source that keeps its own health (a camera) says whether it answers and what it lost.
+  const core::SourceHealth& source = counters.source;
+  if (source.reported || !source.connected)
+    rates_->setText(rates_->text() + tr("  source: %1").arg(QString::fromStdString(core::healthSummary(source))));
+  rates_->setStyleSheet(dropping || errors > 0 || !source.connected ? QStringLiteral("color: #d03030") : QString());
   QStringList stages;
   for (const auto& [stage, duration_us] : counters.stage_us)
     stages << QStringLiteral("%1 %2 ms").arg(QString::fromStdString(stage)).arg(duration_us / 1000.0, 0, 'f', 2);
