@@ -1,6 +1,8 @@
 // HealthBar: the runner's counters on one line.
 #include <QtTest>
 
+#include <QLabel>
+
 #include "docksight/ui/shell/health_bar.hpp"
 
 using namespace docksight;
@@ -26,6 +28,27 @@ class TestHealthBar : public QObject {
     QVERIFY(text.contains(QStringLiteral("latency 12.3 ms")));
     QVERIFY(text.contains(QStringLiteral("detect.threshold 2.10 ms")));
     QVERIFY(text.contains(QStringLiteral("track 0.15 ms")));
+    QVERIFY(!text.contains(QStringLiteral("source:")));  // a source that keeps no health shows none
+  }
+
+  // A camera's own health: its counts while connected, DISCONNECTED in red once it is lost.
+  void showsTheSourcesHealth() {
+    ui::HealthBar bar;
+    core::RunnerCounters counters;
+    counters.source.reported = true;
+    counters.source.frames = 120;
+    counters.source.dropped = 2;
+    counters.source.incomplete = 1;
+    counters.source.reconnects = 1;
+    bar.showCounters(counters, 25.0);
+    QString text = bar.text();
+    QVERIFY2(text.contains(QStringLiteral("source: connected, 120 frames, 2 dropped, 1 incomplete")), qPrintable(text));
+    QVERIFY(text.contains(QStringLiteral("1 reconnects")));
+    counters.source.connected = false;
+    bar.showCounters(counters, 25.0);
+    text = bar.text();
+    QVERIFY2(text.contains(QStringLiteral("source: DISCONNECTED")), qPrintable(text));
+    QVERIFY(bar.findChild<QLabel*>(QStringLiteral("healthRates"))->styleSheet().contains(QStringLiteral("#d03030")));
   }
 };
 
