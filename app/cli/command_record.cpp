@@ -138,16 +138,15 @@ int runRecordCommand(const QStringList& arguments) {
     auto result = pipeline.step();
     if (!result) {
       if (result.status().code() == core::StatusCode::EndOfStream) break;
-      if (result.status().code() == core::StatusCode::Timeout) {
-        std::fprintf(stderr, "record: %s\n", result.error().c_str());
-        continue;
-      }
       std::fprintf(stderr, "record: %s\n", result.error().c_str());
       exit_code = 1;
       break;
     }
     for (const auto& event : result->events)
       std::fprintf(stderr, "[frame %llu] %s\n", static_cast<unsigned long long>(result->sequence), event.c_str());
+    // A live source that gave no frame in time (or lost its camera): nothing to record, the
+    // tracker saw the gap, and the recording resumes with the camera's next frame.
+    if (!result->frame) continue;
     if (!result->frame_problem.empty()) {
       std::fprintf(stderr, "record: frame %llu not processed: %s\n", static_cast<unsigned long long>(result->sequence),
                    result->frame_problem.c_str());

@@ -25,8 +25,15 @@ if(DOCKSIGHT_PLUGIN_ARAVIS)
   docksight_add_qtest(tst_record_aravis SOURCES tst_record_aravis.cpp TIMEOUT 300)
   add_dependencies(tst_record_aravis docksight-cli docksight_source_aravis docksight_detector_threshold
     docksight_detector_gradient docksight_identifier_geometry docksight_solver_watt_lsq)
-  # Both serve a fake camera on 127.0.0.1's GigE Vision port: never at the same time.
-  set_tests_properties(tst_aravis_source tst_record_aravis PROPERTIES RESOURCE_LOCK fake_gige_camera)
+  # The source's pixel conversion on synthetic Bayer mosaics.
+  docksight_add_qtest(tst_aravis_image SOURCES tst_aravis_image.cpp LIBRARIES docksight_aravis_image)
+  # Camera loss: arv-fake-gv-camera-0.8 started, killed by its PID and restarted by the test.
+  docksight_add_qtest(tst_aravis_camera_loss SOURCES tst_aravis_camera_loss.cpp LIBRARIES PkgConfig::ARAVIS_TEST
+    TIMEOUT 240)
+  add_dependencies(tst_aravis_camera_loss docksight_source_aravis docksight_detector_threshold)
+  # Both fake cameras answer on 127.0.0.1's GigE Vision port: never at the same time.
+  set_tests_properties(tst_aravis_source tst_aravis_camera_loss tst_record_aravis
+    PROPERTIES RESOURCE_LOCK aravis_fake_camera_127_0_0_1)
 endif()
 
 # The pipeline in closed loop with the simulator (tracker states, exposure control).
