@@ -1,6 +1,7 @@
 #include "pipeline_setup.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "docksight/cli_options.hpp"
@@ -51,21 +52,23 @@ PipelineSetup setUpPipeline(const QCommandLineParser& parser,
 }
 
 std::string summaryLine(const core::FrameResult& result) {
+  char exposure_text[32] = "unknown";  // a video file or image folder does not know it
+  if (std::isfinite(result.exposure_us)) std::snprintf(exposure_text, sizeof exposure_text, "%.0f us", result.exposure_us);
   char line[256];
   const double t_s = static_cast<double>(result.timestamp_ns) * 1e-9;
   const auto pose = result.bestPose();
   if (pose) {
     std::snprintf(line, sizeof line,
                   "t=%7.2f s  %-12s %d LEDs  range %6.2f m  bearing %6.2f  elevation %6.2f  roll %6.1f  pitch %6.1f  "
-                  "yaw %6.1f deg  exposure %.0f us",
+                  "yaw %6.1f deg  exposure %s",
                   t_s, core::toString(result.state).c_str(), result.identifiedLedCount(), pose->range_m(),
                   core::radToDeg(pose->bearing_rad()), core::radToDeg(pose->elevation_rad()),
                   core::radToDeg(pose->roll_rad), core::radToDeg(pose->pitch_rad), core::radToDeg(pose->yaw_rad),
-                  result.exposure_us);
+                  exposure_text);
   } else {
-    std::snprintf(line, sizeof line, "t=%7.2f s  %-12s %d LEDs  %zu detections  no pose  exposure %.0f us", t_s,
+    std::snprintf(line, sizeof line, "t=%7.2f s  %-12s %d LEDs  %zu detections  no pose  exposure %s", t_s,
                   core::toString(result.state).c_str(), result.identifiedLedCount(), result.detections.size(),
-                  result.exposure_us);
+                  exposure_text);
   }
   return line;
 }

@@ -17,6 +17,9 @@ struct Frame final {
   std::int64_t timestamp_ns = 0; // frame time (exposure start), not the wall clock of arrival
   double exposure_us = 0.0;      // exposure the camera applied to this frame
   double gain_db = 0.0;          // gain the camera applied to this frame
+  // False when the source cannot say what exposure and gain the frame was taken with (a video
+  // file, a folder of images): exposure_us and gain_db then mean nothing and nothing may use them.
+  bool exposure_known = true;
   std::string camera_id;
   int significant_bits = 8;      // 8, 10, 12 or 16: full scale is 2^bits - 1
   std::shared_ptr<const GroundTruth> truth;  // only when the source knows it

@@ -51,7 +51,8 @@ struct FrameResult final {
   std::optional<PoseSolution> measurement;  // the solver's pose for this frame
   std::optional<PoseEstimate> estimate;     // the filter's pose, when a filter runs
 
-  double exposure_us = 0.0;            // applied to this frame
+  // Applied to this frame; both NaN when the source does not know them (Frame::exposure_known).
+  double exposure_us = 0.0;
   double gain_db = 0.0;
   std::optional<double> exposure_command_us;  // what the tracker asked for next
   std::optional<double> gain_command_db;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "detection_stage.hpp"
 #include "docksight/detection/fusion.hpp"
@@ -318,8 +319,13 @@ bool Pipeline::acquire(const FramePtr& frame, FrameResult& result) const {
   }
   result.sequence = frame->sequence;
   result.timestamp_ns = frame->timestamp_ns;
-  result.exposure_us = frame->exposure_us;
-  result.gain_db = frame->gain_db;
+  if (frame->exposure_known) {
+    result.exposure_us = frame->exposure_us;
+    result.gain_db = frame->gain_db;
+  } else {
+    result.exposure_us = std::numeric_limits<double>::quiet_NaN();
+    result.gain_db = std::numeric_limits<double>::quiet_NaN();
+  }
   std::string problem = frameProblem(*frame);
   const CameraModel& camera = components_.camera;
   if (problem.empty() && (frame->image.cols != camera.width_px || frame->image.rows != camera.height_px))
@@ -351,6 +357,7 @@ void Pipeline::track(const Frame& frame, FrameResult& result, StageLog& log) {
     input.frame_time_s = frame.timestamp_s();
     input.detections = &result.detections;
     input.applied_exposure_us = frame.exposure_us;
+    input.exposure_known = frame.exposure_known;
     input.exposure_min_us = capabilities_.exposure_min_us;
     input.exposure_max_us = capabilities_.exposure_max_us;
     input.exposure_control = capabilities_.exposure_control && exposure_mode_ == ExposureMode::Auto;

@@ -22,6 +22,10 @@ std::string fixed(double value, int decimals) {
 }
 
 std::string exposureText(double exposure_us) { return fixed(exposure_us, exposure_us < 10.0 ? 2 : 0) + " us"; }
+// The frame's exposure for an event: a video file's is unknown, not 0 us.
+std::string appliedExposureText(const TrackerInput& input) {
+  return input.exposure_known ? exposureText(input.applied_exposure_us) : std::string("an unknown exposure");
+}
 
 std::string plural(std::size_t count, const char* noun) {
   return std::to_string(count) + " " + noun + (count == 1 ? "" : "s");
@@ -173,7 +177,11 @@ TrackerOutput Tracker::update(const TrackerInput& input) {
   step.output.events = std::move(early_events);
   step.limits = {input.exposure_min_us, input.exposure_max_us};
   const double applied = input.applied_exposure_us;
-  if (!std::isfinite(applied) || applied <= 0.0) {
+  if (!input.exposure_known) {
+    // A video file or image folder never knows its exposure: no command can be built from it,
+    // and saying so on every frame would drown the events that matter.
+    step.can_command = false;
+  } else if (!std::isfinite(applied) || applied <= 0.0) {
     step.can_command = false;
     step.output.events.push_back("applied exposure " + fixed(applied, 3) + " us is not usable: exposure held");
   } else if (!std::isfinite(input.exposure_min_us) || !std::isfinite(input.exposure_max_us) ||
@@ -267,7 +275,7 @@ void Tracker::handleInitializing(Step& step) {
   if (settings_.init_timeout_s > 0.0 && step.now_s - init_started_s_ >= settings_.init_timeout_s) {
     transition(step, TrackerState::Acquiring,
                "candidates still seen after " + fixed(step.now_s - init_started_s_, 1) + " s of shortening; holding " +
-                   exposureText(applied));
+                   appliedExposureText(step.input));
     return;
   }
 
@@ -305,7 +313,7 @@ void Tracker::handleInitializing(Step& step) {
   const double held_s = step.now_s - *init_hold_since_s_;
   if (held_s >= settings_.init_hold_s) {
     transition(step, TrackerState::Acquiring,
-               init_hold_note_ + " for " + fixed(held_s, 1) + " s at " + exposureText(applied));
+               init_hold_note_ + " for " + fixed(held_s, 1) + " s at " + appliedExposureText(step.input));
   }
 }
 

@@ -9,7 +9,11 @@
 
 #include <QJsonDocument>
 
+#include <QTemporaryDir>
+
+#include "docksight/io/csv.hpp"
 #include "docksight/io/model_files.hpp"
+#include "docksight/io/results_csv.hpp"
 #include "docksight/pipeline/pipeline.hpp"
 #include "shipped_configuration.hpp"
 
@@ -160,6 +164,7 @@ struct Rig final {
   CameraModel camera;
   UuvModel uuv;
   bool visible = true;
+  bool exposure_known = true;  // false: frames as a video file delivers them
   std::unique_ptr<Pipeline> pipeline;
   std::uint64_t next_frame = 0;
 
@@ -188,7 +193,8 @@ struct Rig final {
     frame->image = cv::Mat::zeros(camera.height_px, camera.width_px, CV_8UC1);
     frame->sequence = next_frame;
     frame->timestamp_ns = static_cast<std::int64_t>(std::llround(static_cast<double>(next_frame) * kFramePeriodS * 1e9));
-    frame->exposure_us = 1000.0;
+    frame->exposure_us = exposure_known ? 1000.0 : 0.0;
+    frame->exposure_known = exposure_known;
     ++next_frame;
     return pipeline->process(frame);
   }
@@ -242,6 +248,43 @@ class TestPipeline final : public QObject {
     QVERIFY(result.measurement && result.measurement->valid);
     QVERIFY(result.estimate && result.estimate->valid);
     QVERIFY(!result.single_frame);
+  }
+
+  // Frames whose exposure is unknown (a video file) are tracked and posed like any other; the
+  // result says the exposure and gain are unknown (NaN, "nan" in the results CSV) and no
+  // exposure command is built from them.
+  void unknownExposureStaysUnknown() {
+    Rig rig(configurationWith());
+    rig.exposure_known = false;
+    QTemporaryDir directory;
+    const std::string path = directory.filePath("results.csv").toStdString();
+    auto writer = ResultsCsvWriter::create(path, rig.uuv);
+    QVERIFY(writer);
+    bool tracking = false, posed = false;
+    for (int i = 0; i < 200; ++i) {
+      const FrameResult result = rig.step();
+      QVERIFY(std::isnan(result.exposure_us));
+      QVERIFY(std::isnan(result.gain_db));
+      QVERIFY(!result.exposure_command_us);
+      tracking = tracking || result.state == TrackerState::Tracking;
+      posed = posed || (result.measurement && result.measurement->valid);
+      for (const auto& event : result.events)
+        QVERIFY2(event.find("applied exposure") == std::string::npos && event.find(" 0 us") == std::string::npos &&
+                     event.find("nan") == std::string::npos,
+                 event.c_str());
+      QVERIFY(writer.value()->write(result));
+    }
+    QVERIFY(tracking);
+    QVERIFY(posed);
+    QVERIFY(writer.value()->finish());
+    auto table = readCsv(path);
+    QVERIFY2(table, table ? "" : table.error().c_str());
+    QCOMPARE(table->rows.size(), std::size_t{200});
+    for (const auto& row : table->rows) {
+      QCOMPARE(row[static_cast<std::size_t>(table->columnIndex("exposure_us"))], std::string("nan"));
+      QCOMPARE(row[static_cast<std::size_t>(table->columnIndex("gain_db"))], std::string("nan"));
+      QCOMPARE(row[static_cast<std::size_t>(table->columnIndex("exposure_cmd_us"))], std::string("nan"));
+    }
   }
 
   // Tracking: identification and the solver get the previous pose; the filter sees every frame.

@@ -48,6 +48,7 @@ class TrackerDriver final {
   double exposure_min_us = 1.0;
   double exposure_max_us = 1.0e7;   // above the start exposure: room to go up
   bool exposure_control = true;     // false: a recording
+  bool exposure_known = true;       // false: a video file, exposure_us means nothing
   std::size_t led_count = 5;
   std::vector<cv::Point2d> expected_led_px;  // where "the pose" puts the LEDs (active search)
   std::vector<std::string> events;  // all events so far
@@ -63,6 +64,7 @@ class TrackerDriver final {
     input.exposure_min_us = exposure_min_us;
     input.exposure_max_us = exposure_max_us;
     input.exposure_control = exposure_control;
+    input.exposure_known = exposure_known;
     input.led_count = led_count;
     input.image_size_px = cv::Size(696, 520);
     input.expected_led_px = expected_led_px;

@@ -197,6 +197,27 @@ class TestTracker final : public QObject {
     QVERIFY(driver.sawEvent("exposure not controllable"));
   }
 
+  // A video file or image folder: the exposure is unknown (0 here, as Frame leaves it). The
+  // tracker still acquires, tracks and loses the LEDs, but builds no command from it and does
+  // not complain about it on every frame.
+  void unknownExposureBuildsNoCommand() {
+    TrackerDriver driver;
+    driver.exposure_control = false;
+    driver.exposure_known = false;
+    driver.exposure_us = 0.0;
+    const auto leds = crossPattern();
+    QVERIFY(driver.runToTracking(leds, 0.9));
+    for (int i = 0; i < 5; ++i) driver.step(syntheticLeds(leds, 0.9, 500.0));  // far above the band
+    bool lost = false;
+    for (int i = 0; i < 60; ++i) lost = lost || driver.step({}).state == TrackerState::Lost;
+    QVERIFY(lost);
+    QCOMPARE(driver.commands_us.size(), std::size_t{0});
+    QVERIFY(!driver.sawEvent("applied exposure"));
+    QVERIFY(!driver.sawEvent("nan"));
+    QVERIFY(!driver.sawEvent(" 0 us"));
+    QVERIFY(driver.sawEvent("at an unknown exposure"));
+  }
+
   // Acquiring: stationary candidates are reported after the persistence time, not before.
   void acquiringPersistence_data() {
     QTest::addColumn<double>("persistence_s");

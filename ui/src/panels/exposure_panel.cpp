@@ -183,9 +183,11 @@ void ExposurePanel::requestGain(double gain_db) {
 
 void ExposurePanel::showResult(const core::FrameResult& result) {
   last_applied_us_ = result.exposure_us;
-  last_applied_gain_db_ = result.gain_db;
-  applied_->setText(microseconds(result.exposure_us));
-  applied_gain_->setText(QStringLiteral("%1 dB").arg(result.gain_db, 0, 'f', 1));
+  last_applied_gain_db_ = std::isfinite(result.gain_db) ? result.gain_db : 0.0;
+  // A video file or image folder does not know what its frames were taken with (NaN).
+  applied_->setText(std::isfinite(result.exposure_us) ? microseconds(result.exposure_us) : tr("unknown"));
+  applied_gain_->setText(std::isfinite(result.gain_db) ? QStringLiteral("%1 dB").arg(result.gain_db, 0, 'f', 1)
+                                                       : tr("unknown"));
   command_->setText(result.exposure_command_us ? microseconds(*result.exposure_command_us) : tr("hold"));
   // The band in force is the controller's, and a live change of it shows with the next frame.
   if (result.exposure_band_high_px > 0.0 &&
@@ -207,7 +209,7 @@ void ExposurePanel::showResult(const core::FrameResult& result) {
   if (!isManual()) {
     if (result.exposure_us > 0.0) showExposure(result.exposure_us);
     const QSignalBlocker block_gain(gain_);
-    gain_->setValue(result.gain_db);
+    if (std::isfinite(result.gain_db)) gain_->setValue(result.gain_db);
   }
 }
 

@@ -1,5 +1,6 @@
 #include "docksight/ui/session/result_summary.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "docksight/units.hpp"
@@ -20,12 +21,14 @@ std::string summaryLine(const core::FrameResult& result, const core::RunnerCount
   } else {
     std::snprintf(pose_text, sizeof pose_text, "no pose (%zu detections)", result.detections.size());
   }
+  char exposure_text[32] = "unknown";  // a video file or image folder does not know it
+  if (std::isfinite(result.exposure_us)) std::snprintf(exposure_text, sizeof exposure_text, "%.0f us", result.exposure_us);
   char line[400];
-  std::snprintf(line, sizeof line, "t=%8.2f s  frame %6llu  %-12s %zu tracked %d identified  %s  exposure %.0f us  "
+  std::snprintf(line, sizeof line, "t=%8.2f s  frame %6llu  %-12s %zu tracked %d identified  %s  exposure %s  "
                 "fps %.1f/%.1f/%.1f  dropped %llu",
                 result.timestamp_ns * 1e-9, static_cast<unsigned long long>(result.sequence),
                 core::toString(result.state).c_str(), result.tracks.size(), result.identifiedLedCount(), pose_text,
-                result.exposure_us, counters.acquisition_fps, counters.processing_fps, view_fps,
+                exposure_text, counters.acquisition_fps, counters.processing_fps, view_fps,
                 static_cast<unsigned long long>(counters.frames_dropped));
   return line;
 }

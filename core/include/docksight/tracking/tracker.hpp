@@ -45,6 +45,7 @@ struct TrackerInput final {
   double frame_time_s = 0.0;                          // frame time, not wall time
   const std::vector<Detection>* detections = nullptr; // fused, best first, this frame
   double applied_exposure_us = 0.0;                   // what the source applied to this frame
+  bool exposure_known = true;                         // false: applied_exposure_us means nothing
   double exposure_min_us = 1.0, exposure_max_us = 1e6;
   bool exposure_control = true;                       // false: a recording; commands are advisory
   std::optional<double> range_m;                      // latest pose range, when known
