@@ -1,7 +1,9 @@
 # Integration tests: the CLI and whole pipelines, run as a user runs them.
-docksight_add_qtest(tst_cli SOURCES tst_cli.cpp)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS videoio)
+docksight_add_qtest(tst_cli SOURCES tst_cli.cpp LIBRARIES opencv_videoio)
 add_dependencies(tst_cli docksight-cli docksight_fixture_plugins docksight_detector_threshold
-  docksight_detector_gradient docksight_identifier_geometry docksight_solver_watt_lsq docksight_source_simulator docksight_source_sequence)
+  docksight_detector_gradient docksight_identifier_geometry docksight_solver_watt_lsq docksight_source_simulator
+  docksight_source_sequence docksight_source_video)
 
 # Damaged inputs, outputs that are inputs, a full disk, signals: clear errors, no data lost.
 docksight_add_qtest(tst_bad_input SOURCES tst_bad_input.cpp)
@@ -11,6 +13,11 @@ add_dependencies(tst_bad_input docksight-cli docksight_detector_threshold docksi
 # The sequence source plugin's pacing.
 docksight_add_qtest(tst_sequence_source SOURCES tst_sequence_source.cpp)
 add_dependencies(tst_sequence_source docksight_source_sequence)
+
+# The video source plugin: video files and image folders (the test writes its videos with
+# OpenCV's videoio, never highgui).
+docksight_add_qtest(tst_video_source SOURCES tst_video_source.cpp LIBRARIES opencv_videoio)
+add_dependencies(tst_video_source docksight_source_video)
 
 # No Qt 5 library and no OpenCV highgui in any binary or plugin we build.
 add_test(NAME check_no_qt5 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_no_qt5.sh ${CMAKE_BINARY_DIR})
