@@ -103,13 +103,28 @@ Result<std::string> sourceForInput(const PluginRegistry& registry, const std::st
     return Status::error("--input " + path + ": cannot be read: " + error.message());
   if (!std::filesystem::exists(status)) return Status::error("--input " + path + ": no such file or directory");
   const bool is_directory = std::filesystem::is_directory(status);
-  std::vector<std::string> takers;   // every source opened from a path
-  std::vector<std::string> fitting;  // those that open this kind of path
+  std::vector<std::string> takers;     // every source opened from a path
+  std::vector<std::string> specific;   // those for a directory holding a file this one holds
+  std::vector<std::string> general;    // those that open this kind of path, whatever it holds
+  std::vector<std::string> needs;      // "ID (a directory holding FILE)", for the message
   for (const PluginInfo* info : registry.ofKind(PluginKind::Source)) {
-    if (info->hints.input_parameter.empty()) continue;
+    const PluginHints& hints = info->hints;
+    if (hints.input_parameter.empty()) continue;
     takers.push_back(info->id);
-    if ((info->hints.input_kind == "directory") == is_directory) fitting.push_back(info->id);
+    const bool kind_fits = hints.input_kind == "any" || (hints.input_kind == "directory") == is_directory;
+    if (!kind_fits) continue;
+    if (hints.input_contains.empty()) {
+      general.push_back(info->id);
+      continue;
+    }
+    needs.push_back(info->id + " (a directory holding " + hints.input_contains + ")");
+    std::error_code held_error;
+    if (is_directory && std::filesystem::exists(std::filesystem::path(path) / hints.input_contains, held_error))
+      specific.push_back(info->id);
   }
+  // A directory holding the file a source asks for is that source's (a sequence directory is
+  // also a folder of images, but it is meant for the source that reads its frames.csv).
+  const std::vector<std::string>& fitting = specific.empty() ? general : specific;
   if (requested) {
     if (std::find(takers.begin(), takers.end(), *requested) == takers.end())
       return Status::error("--input cannot be combined with --source " + *requested +
@@ -119,6 +134,7 @@ Result<std::string> sourceForInput(const PluginRegistry& registry, const std::st
   if (fitting.size() == 1) return fitting.front();
   if (fitting.empty())
     return Status::error("--input " + path + ": no source opens a " + (is_directory ? "directory" : "file") +
+                         (needs.empty() ? std::string() : " like this one (" + joined(needs) + ")") +
                          " (sources opened from a path: " + joined(takers) + ")");
   return Status::error("--input " + path + ": several sources open it (" + joined(fitting) + "); choose one with --source");
 }

@@ -84,9 +84,22 @@ Result<PluginHints> hintsFromJson(const QJsonValue& json, PluginKind kind, const
     } else if (key == QLatin1String("input")) {
       const QJsonObject input = value.toObject();
       const QString input_kind = input.value(QLatin1String("kind")).toString();
-      if (!value.isObject() || input.size() != 2 || !input.value(QLatin1String("parameter")).isString() ||
-          (input_kind != QLatin1String("directory") && input_kind != QLatin1String("file")))
-        return Status::error(field + " must be {\"parameter\": NAME, \"kind\": \"directory\" or \"file\"}");
+      const QJsonValue contains = input.value(QLatin1String("contains"));
+      const qsizetype expected_size = contains.isUndefined() ? 2 : 3;
+      if (!value.isObject() || input.size() != expected_size || !input.value(QLatin1String("parameter")).isString() ||
+          (input_kind != QLatin1String("directory") && input_kind != QLatin1String("file") &&
+           input_kind != QLatin1String("any")))
+        return Status::error(field + " must be {\"parameter\": NAME, \"kind\": \"directory\", \"file\" or \"any\"} "
+                             "with an optional \"contains\": FILE for directories");
+      if (!contains.isUndefined()) {
+        const QString name = contains.toString();
+        if (input_kind != QLatin1String("directory"))
+          return Status::error(field + ": 'contains' applies to \"kind\": \"directory\" only");
+        if (!contains.isString() || name.isEmpty() || name == QLatin1String(".") || name == QLatin1String("..") ||
+            name.contains(QLatin1Char('/')) || name.contains(QLatin1Char('\\')))
+          return Status::error(field + ": 'contains' must be the name of a file (no directory part)");
+        hints.input_contains = name.toStdString();
+      }
       hints.input_parameter = input.value(QLatin1String("parameter")).toString().toStdString();
       hints.input_kind = input_kind.toStdString();
       if (auto s = requireParameter(schema, hints.input_parameter, {ParameterType::String}, field); !s) return s;
@@ -191,9 +204,12 @@ QJsonObject pluginHintsToJson(const PluginHints& hints) {
   if (!hints.label.empty()) json.insert("label", QString::fromStdString(hints.label));
   if (!hints.colour.empty()) json.insert("colour", QString::fromStdString(hints.colour));
   if (hints.live) json.insert("live", true);
-  if (!hints.input_parameter.empty())
-    json.insert("input", QJsonObject{{"parameter", QString::fromStdString(hints.input_parameter)},
-                                     {"kind", QString::fromStdString(hints.input_kind)}});
+  if (!hints.input_parameter.empty()) {
+    QJsonObject input{{"parameter", QString::fromStdString(hints.input_parameter)},
+                      {"kind", QString::fromStdString(hints.input_kind)}};
+    if (!hints.input_contains.empty()) input.insert("contains", QString::fromStdString(hints.input_contains));
+    json.insert("input", input);
+  }
   if (!hints.command_line.empty()) {
     QJsonArray names;
     for (const auto& name : hints.command_line) names.append(QString::fromStdString(name));

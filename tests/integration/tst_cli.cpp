@@ -9,6 +9,10 @@
 
 #include <map>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
 namespace {
 
 struct Run {
@@ -46,6 +50,7 @@ class TestCli final : public QObject {
   void singleFrameCarriesNothingBetweenFrames();
   void sourceShortcutsAreChecked_data();
   void sourceShortcutsAreChecked();
+  void inputChoosesTheSourceByWhatItIs();
 
  private:
   // A short simulated sequence, written once for the tests that read one.
@@ -173,6 +178,102 @@ void TestCli::sourceShortcutsAreChecked() {
   QVERIFY2(QString::fromUtf8(run.err).contains(reason), run.err.constData());
 }
 
+namespace {
+
+// A results column's values, row by row.
+QList<QByteArray> column(const QString& path, const QByteArray& name) {
+  QFile file(path);
+  if (!file.open(QIODevice::ReadOnly)) return {};
+  const QList<QByteArray> lines = file.readAll().split('\n');
+  const qsizetype index = lines.first().split(',').indexOf(name);
+  QList<QByteArray> values;
+  for (qsizetype i = 1; i < lines.size(); ++i)
+    if (!lines[i].isEmpty() && index >= 0) values << lines[i].split(',').value(index);
+  return values;
+}
+
+void writeText(const QString& path, const QByteArray& text) {
+  QFile file(path);
+  if (file.open(QIODevice::WriteOnly)) file.write(text);
+}
+
+}  // namespace
+
+// --input picks the source from what the path is: a video file and a plain folder of PNG
+// frames go to the video source (exposure unknown: nan in the results), a sequence directory
+// (it holds frames.csv) still to the sequence source although it is a folder too.
+void TestCli::inputChoosesTheSourceByWhatItIs() {
+  const QString recorded = sequence();
+  const QDir frames(recorded + "/frames");
+  const QStringList names = frames.entryList({"*.png"}, QDir::Files, QDir::Name);
+  QCOMPARE(names.size(), 12);
+  // The same frames as a plain folder, renamed so that only natural order plays them right.
+  const QString folder = work_.filePath("png-folder");
+  QVERIFY(QDir().mkpath(folder));
+  for (qsizetype i = 0; i < names.size(); ++i)
+    QVERIFY(QFile::copy(frames.filePath(names[i]), QString("%1/shot%2.png").arg(folder).arg(i + 1)));
+  // And as a lossless video.
+  const QString clip = work_.filePath("clip.mkv");
+  {
+    const cv::Mat first = cv::imread(frames.filePath(names.first()).toStdString(), cv::IMREAD_GRAYSCALE);
+    QVERIFY(!first.empty());
+    cv::VideoWriter writer(clip.toStdString(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('F', 'F', 'V', '1'), 10.0,
+                           first.size(), true);
+    if (!writer.isOpened()) QSKIP("OpenCV's FFmpeg backend cannot write FFV1 here");
+    for (const QString& name : names) {
+      cv::Mat bgr;
+      cv::cvtColor(cv::imread(frames.filePath(name).toStdString(), cv::IMREAD_GRAYSCALE), bgr, cv::COLOR_GRAY2BGR);
+      writer.write(bgr);
+    }
+  }
+  // The recording's camera, and grey frames to match it.
+  const QString config = work_.filePath("video-config.json");
+  writeText(config, QString(R"({"parameters": {"video": {"pixel_format": "mono8", "camera_model": "%1"}}})")
+                        .arg(recorded + "/camera.json")
+                        .toUtf8());
+
+  struct Case {
+    QString input;
+    QStringList extra;
+    bool exposure_known;
+  };
+  const std::vector<Case> cases{{clip, {"--config", config}, false},
+                                {folder, {"--config", config}, false},
+                                {folder + "/", {}, false},
+                                {recorded, {}, true}};
+  for (const Case& c : cases) {
+    const QString results = work_.filePath("input-choice.csv");
+    QFile::remove(results);
+    const Run run = runCli(QStringList{"process", "--input", c.input, "--summary", "--out", results} + c.extra);
+    QVERIFY2(run.exit_code == 0, qPrintable(c.input + ": " + QString::fromUtf8(run.err)));
+    const QList<QByteArray> frame_numbers = column(results, "frame");
+    QCOMPARE(frame_numbers.size(), 12);
+    for (qsizetype i = 0; i < frame_numbers.size(); ++i) QCOMPARE(frame_numbers[i], QByteArray::number(i));
+    for (const QByteArray& exposure : column(results, "exposure_us"))
+      QVERIFY2((exposure == "nan") != c.exposure_known, qPrintable(c.input + ": exposure_us " + exposure));
+    for (const QByteArray& gain : column(results, "gain_db"))
+      QVERIFY2((gain == "nan") != c.exposure_known, qPrintable(c.input + ": gain_db " + gain));
+    if (!c.exposure_known) QVERIFY2(run.out.contains("exposure unknown"), run.out.constData());
+  }
+  // The recording's frames as a video are the recording's pixels: the same LEDs are found.
+  const QString from_video = work_.filePath("from-video.csv");
+  const QString from_sequence = work_.filePath("from-sequence.csv");
+  QCOMPARE(runCli({"process", "--input", clip, "--config", config, "--single-frame", "--out", from_video}).exit_code, 0);
+  QCOMPARE(runCli({"process", "--input", recorded, "--single-frame", "--out", from_sequence}).exit_code, 0);
+  QCOMPARE(column(from_video, "n_detections"), column(from_sequence, "n_detections"));
+  QCOMPARE(column(from_video, "x_m"), column(from_sequence, "x_m"));
+
+  // A file that is no video, and a folder that holds no frames, are refused with the reason.
+  writeText(work_.filePath("notes.avi"), "not a video\n");
+  const Run not_video = runCli({"process", "--input", work_.filePath("notes.avi"), "--out", work_.filePath("x.csv")});
+  QVERIFY(not_video.exit_code != 0);
+  QVERIFY2(not_video.err.contains("notes.avi: not a video file"), not_video.err.constData());
+  QVERIFY(QDir().mkpath(work_.filePath("empty-folder")));
+  const Run empty = runCli({"process", "--input", work_.filePath("empty-folder"), "--out", work_.filePath("x.csv")});
+  QVERIFY(empty.exit_code != 0);
+  QVERIFY2(empty.err.contains("holds no PNG or TIFF frames"), empty.err.constData());
+}
+
 // Every plugin's whole schema and its hints are listed; a parameter the fixture declares only
 // in its metadata is among them.
 void TestCli::pluginsJsonCarriesSchemasAndHints() {
@@ -193,7 +294,8 @@ void TestCli::pluginsJsonCarriesSchemasAndHints() {
     }
     if (object.value("hints").toObject().contains("input")) with_input << object.value("id").toString();
   }
-  QCOMPARE(with_input, QStringList{"sequence"});
+  with_input.sort();
+  QCOMPARE(with_input, (QStringList{"sequence", "video"}));
   const Run fixtures = runCli({"plugins", "--json", "--plugin-dir", DOCKSIGHT_BINARY_DIR "/tests/fixture-plugins"});
   const QJsonObject fixture = QJsonDocument::fromJson(fixtures.out).object().value("plugins").toArray().first().toObject();
   bool found = false;

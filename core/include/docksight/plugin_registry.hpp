@@ -33,8 +33,13 @@ std::string interfaceIdFor(PluginKind kind);
 //   "live": true                               source: frames come at a device's pace (a camera,
 //                                              the simulator) rather than from files
 //   "input": {"parameter": "path", "kind": "directory"}
-//                                              source: opened from a path of that kind ("directory"
-//                                              or "file"): --input PATH and File > Open set it
+//                                              source: opened from a path of that kind ("directory",
+//                                              "file" or "any" for both): --input PATH and File >
+//                                              Open set it
+//   "input": {"parameter": "path", "kind": "directory", "contains": "frames.csv"}
+//                                              source: opens only directories holding that file;
+//                                              for such a directory --input prefers it to the
+//                                              sources that name no file
 //   "command_line": ["scenario", "seed"]       source: parameters with a command-line option of
 //                                              the same name (--scenario, --seed)
 //   "menu_choices": "scenario"                 source: the Source menu offers each choice of this
@@ -44,7 +49,8 @@ struct PluginHints final {
   std::string colour;  // "#rrggbb"; empty: the host's own
   bool live = false;
   std::string input_parameter;  // empty: not opened from a path
-  std::string input_kind;       // "directory" or "file"
+  std::string input_kind;       // "directory", "file" or "any"
+  std::string input_contains;   // directory inputs: a file the directory must hold; empty: none
   std::vector<std::string> command_line;
   std::string menu_choices;
 };

@@ -156,7 +156,28 @@ void TestPluginRegistry::hintChecks_data() {
   QTest::newRow("input names no parameter") << QByteArray("source")
                                             << QByteArray(R"({"input": {"parameter": "where", "kind": "file"}})") << "'where'";
   QTest::newRow("input kind") << QByteArray("source") << QByteArray(R"({"input": {"parameter": "path", "kind": "socket"}})")
-                              << "\"directory\" or \"file\"";
+                              << "\"directory\", \"file\" or \"any\"";
+  QTest::newRow("input of any kind") << QByteArray("source")
+                                     << QByteArray(R"({"input": {"parameter": "path", "kind": "any"}})") << "";
+  QTest::newRow("input directory holding a file")
+      << QByteArray("source") << QByteArray(R"({"input": {"parameter": "path", "kind": "directory", "contains": "frames.csv"}})")
+      << "";
+  QTest::newRow("contains on a file input")
+      << QByteArray("source") << QByteArray(R"({"input": {"parameter": "path", "kind": "file", "contains": "a.csv"}})")
+      << "'contains' applies to \"kind\": \"directory\" only";
+  QTest::newRow("contains a path")
+      << QByteArray("source")
+      << QByteArray(R"({"input": {"parameter": "path", "kind": "directory", "contains": "frames/0.png"}})")
+      << "the name of a file";
+  QTest::newRow("contains nothing")
+      << QByteArray("source") << QByteArray(R"({"input": {"parameter": "path", "kind": "directory", "contains": ""}})")
+      << "the name of a file";
+  QTest::newRow("contains a number")
+      << QByteArray("source") << QByteArray(R"({"input": {"parameter": "path", "kind": "directory", "contains": 3}})")
+      << "the name of a file";
+  QTest::newRow("input with an unknown key")
+      << QByteArray("source") << QByteArray(R"({"input": {"parameter": "path", "kind": "directory", "glob": "*.png"}})")
+      << "must be {";
   QTest::newRow("menu on a string") << QByteArray("source") << QByteArray(R"({"menu_choices": "path"})") << "string parameter";
   QTest::newRow("command line names nothing") << QByteArray("source") << QByteArray(R"({"command_line": ["speed"]})")
                                               << "'speed'";

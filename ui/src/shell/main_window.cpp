@@ -124,9 +124,7 @@ void MainWindow::buildMenus() {
   if (registry_) {
     for (const auto* info : registry_->ofKind(core::PluginKind::Source)) {
       if (info->hints.input_parameter.empty()) continue;
-      const std::string id = info->id;
-      QAction* open = file->addAction(tr("Open %1...").arg(QString::fromStdString(info->label())), this,
-                                      [this, id] { openInput(id); });
+      QAction* open = addInputActions(file, *info, tr("Open "));
       if (first_open) open->setShortcut(QKeySequence::Open);
       first_open = false;
     }
@@ -364,7 +362,7 @@ void MainWindow::addSourceEntry(const core::PluginInfo& info, const core::Config
     return;
   }
   if (!info.hints.input_parameter.empty()) {
-    source_menu_->addAction(tr("%1...").arg(label), this, [this, id] { openInput(id); });
+    addInputActions(source_menu_, info, QString());
     return;
   }
   QAction* action = source_menu_->addAction(QStringLiteral("%1  —  %2").arg(label, QString::fromStdString(info.description)));
@@ -387,12 +385,23 @@ void MainWindow::changeConfiguration(const std::function<void(core::Configuratio
   (void)runConfiguration(configuration);
 }
 
-void MainWindow::openInput(const std::string& source_id) {
+QAction* MainWindow::addInputActions(QMenu* menu, const core::PluginInfo& info, const QString& prefix) {
+  const std::string id = info.id;
+  const QString label = prefix + QString::fromStdString(info.label());
+  if (info.hints.input_kind == "any") {
+    QAction* first = menu->addAction(tr("%1 file...").arg(label), this, [this, id] { openInput(id, false); });
+    menu->addAction(tr("%1 folder...").arg(label), this, [this, id] { openInput(id, true); });
+    return first;
+  }
+  const bool directory = info.hints.input_kind == "directory";
+  return menu->addAction(tr("%1...").arg(label), this, [this, id, directory] { openInput(id, directory); });
+}
+
+void MainWindow::openInput(const std::string& source_id, bool directory) {
   const core::PluginInfo* info = registry_ ? registry_->find(core::PluginKind::Source, source_id) : nullptr;
   if (!info || info->hints.input_parameter.empty()) return;
   const QString title = tr("Open %1").arg(QString::fromStdString(info->label()));
-  const QString path = info->hints.input_kind == "directory" ? QFileDialog::getExistingDirectory(this, title)
-                                                              : QFileDialog::getOpenFileName(this, title);
+  const QString path = directory ? QFileDialog::getExistingDirectory(this, title) : QFileDialog::getOpenFileName(this, title);
   if (path.isEmpty()) return;
   const QString parameter = QString::fromStdString(info->hints.input_parameter);
   changeConfiguration([&](core::Configuration& c) {

@@ -16,6 +16,7 @@
 #include "docksight/ui/session/pipeline_session.hpp"
 #include "docksight/ui/video/overlay_style.hpp"
 
+class QAction;
 class QActionGroup;
 class QDockWidget;
 class QLabel;
@@ -78,7 +79,11 @@ class MainWindow final : public QMainWindow {
   core::Configuration currentConfiguration() const;
   void changeConfiguration(const std::function<void(core::Configuration&)>& change);
   // Asks for the path a source is opened from and runs it on that path.
-  void openInput(const std::string& source_id);
+  // Asks for the path the source opens (a directory when `directory`, else a file) and runs it.
+  void openInput(const std::string& source_id, bool directory);
+  // Adds to `menu` one action per kind of path the source opens: "PREFIX<label>..." for a file
+  // or a directory, "...file..." and "...folder..." for a source that opens both.
+  QAction* addInputActions(QMenu* menu, const core::PluginInfo& info, const QString& prefix);
   DetectorStyles detectorStyles(const std::vector<std::string>& detector_ids) const;
   void saveScreenshot();
   void showMessage(const QString& message, bool error);
