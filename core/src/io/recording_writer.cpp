@@ -8,6 +8,7 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -43,6 +44,7 @@ std::string utcNow() {
 // timestamps and exposures the run saw.
 std::string exactNumber(double value) {
   char text[32];
+  if (std::isnan(value)) return "nan";
   const auto [end, error] = std::to_chars(text, text + sizeof text, value);
   if (error != std::errc()) return "nan";
   return std::string(text, end);
@@ -292,8 +294,11 @@ Status RecordingWriter::writeOne(const FrameResult& result) {
   } else {
     files_->any_frame_without_truth = true;
   }
+  // "nan" in both: the source did not know (a video file), and a replay must not pretend it did.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   if (auto s = files_->frames->writeRow({std::to_string(frame.sequence), exactNumber(frame.timestamp_s()),
-                                         exactNumber(frame.exposure_us), exactNumber(frame.gain_db),
+                                         exactNumber(frame.exposure_known ? frame.exposure_us : nan),
+                                         exactNumber(frame.exposure_known ? frame.gain_db : nan),
                                          std::to_string(frame.significant_bits), std::to_string(frame.timestamp_ns)});
       !s)
     return s;

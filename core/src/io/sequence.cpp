@@ -149,8 +149,12 @@ Result<std::vector<SequenceFrameInfo>> framesFromCsv(const CsvTable& table, cons
     SequenceFrameInfo info;
     const auto frame = parseCsvNumber(row[static_cast<std::size_t>(frame_col)]);
     const auto time = parseCsvNumber(row[static_cast<std::size_t>(time_col)]);
-    const auto exposure = parseCsvNumber(row[static_cast<std::size_t>(exposure_col)]);
-    const auto gain = parseCsvNumber(row[static_cast<std::size_t>(gain_col)]);
+    const std::string& exposure_text = row[static_cast<std::size_t>(exposure_col)];
+    const std::string& gain_text = row[static_cast<std::size_t>(gain_col)];
+    // A frame whose source did not know its exposure (a video file) says so with "nan" in both.
+    info.exposure_known = !(exposure_text == "nan" && gain_text == "nan");
+    const auto exposure = info.exposure_known ? parseCsvNumber(exposure_text) : std::optional<double>(0.0);
+    const auto gain = info.exposure_known ? parseCsvNumber(gain_text) : std::optional<double>(0.0);
     const std::string row_name = context + ": row " + std::to_string(r + 1);
     if (!frame || !time || !exposure || !gain) return Status::error(row_name + " has an invalid number");
     if (*frame < 0 || std::floor(*frame) != *frame || *frame > kMaxFrameNumber)
@@ -302,6 +306,7 @@ Result<FramePtr> SequenceReader::read(std::size_t index) const {
   frame->timestamp_ns = info.timestamp_ns ? *info.timestamp_ns : static_cast<std::int64_t>(std::llround(info.timestamp_s * 1e9));
   frame->exposure_us = info.exposure_us;
   frame->gain_db = info.gain_db;
+  frame->exposure_known = info.exposure_known;
   frame->camera_id = directory_;
   frame->significant_bits = info.significant_bits > 0 ? info.significant_bits : depth_bits;
   if (!truth_.empty()) frame->truth = truth_[index];

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "detection_stage.hpp"
 #include "docksight/detection/fusion.hpp"
@@ -302,6 +303,7 @@ FrameResult Pipeline::process(const FramePtr& frame) {
       last_frame_ns_ = frame->timestamp_ns;
       last_frame_processed_ = std::chrono::steady_clock::now();
       last_exposure_us_ = frame->exposure_us;
+      last_exposure_known_ = frame->exposure_known;
       last_gain_db_ = frame->gain_db;
       last_image_size_ = frame->image.size();
       frame_missing_ = false;
@@ -329,8 +331,8 @@ FrameResult Pipeline::processMissingFrame(const std::string& why, std::int64_t t
   last_missing_ns_ = time_ns;
   result.sequence = last_sequence_;
   result.timestamp_ns = time_ns;
-  result.exposure_us = last_exposure_us_;
-  result.gain_db = last_gain_db_;
+  result.exposure_us = last_exposure_known_ ? last_exposure_us_ : std::numeric_limits<double>::quiet_NaN();
+  result.gain_db = last_exposure_known_ ? last_gain_db_ : std::numeric_limits<double>::quiet_NaN();
   result.state = tracker_->state();
   if (!frame_missing_) result.events.push_back("no frame after frame " + std::to_string(last_sequence_) + ": " + why);
   frame_missing_ = true;
@@ -340,7 +342,8 @@ FrameResult Pipeline::processMissingFrame(const std::string& why, std::int64_t t
   // that time passed without LEDs.
   if (!result.single_frame) {
     try {
-      track(static_cast<double>(time_ns) * 1e-9, last_exposure_us_, last_image_size_, result, log);
+      track(static_cast<double>(time_ns) * 1e-9, last_exposure_us_, last_exposure_known_, last_image_size_, result,
+            log);
     } catch (const std::exception& e) {
       result.events.push_back(std::string("tracking without a frame failed: ") + e.what());
     }
@@ -376,7 +379,7 @@ void Pipeline::runStages(const FramePtr& frame, FrameResult& result) {
   if (single_frame) {
     identification_->reset();  // a single frame is identified on its own
   } else {
-    track(frame->timestamp_s(), frame->exposure_us, frame->image.size(), result, log);
+    track(frame->timestamp_s(), frame->exposure_us, frame->exposure_known, frame->image.size(), result, log);
   }
   IdentifierInput identification;
   identification.frame = frame.get();
@@ -409,8 +412,13 @@ bool Pipeline::acquire(const FramePtr& frame, FrameResult& result) const {
   }
   result.sequence = frame->sequence;
   result.timestamp_ns = frame->timestamp_ns;
-  result.exposure_us = frame->exposure_us;
-  result.gain_db = frame->gain_db;
+  if (frame->exposure_known) {
+    result.exposure_us = frame->exposure_us;
+    result.gain_db = frame->gain_db;
+  } else {
+    result.exposure_us = std::numeric_limits<double>::quiet_NaN();
+    result.gain_db = std::numeric_limits<double>::quiet_NaN();
+  }
   std::string problem = frameProblem(*frame);
   const CameraModel& camera = components_.camera;
   if (problem.empty() && (frame->image.cols != camera.width_px || frame->image.rows != camera.height_px))
@@ -434,8 +442,8 @@ DetectorInput Pipeline::detectorInputFor(const Frame& frame) const {
 
 // Track: the tracker's state, its confirmed LEDs and what it asks for next (windows, exposure,
 // the stage schedule's parameters).
-void Pipeline::track(double frame_time_s, double applied_exposure_us, cv::Size image_size, FrameResult& result,
-                     StageLog& log) {
+void Pipeline::track(double frame_time_s, double applied_exposure_us, bool exposure_known, cv::Size image_size,
+                     FrameResult& result, StageLog& log) {
   TrackerOutput tracked;
   {
     auto timer = log.time("track");
@@ -443,6 +451,7 @@ void Pipeline::track(double frame_time_s, double applied_exposure_us, cv::Size i
     input.frame_time_s = frame_time_s;
     input.detections = &result.detections;
     input.applied_exposure_us = applied_exposure_us;
+    input.exposure_known = exposure_known;
     input.exposure_min_us = capabilities_.exposure_min_us;
     input.exposure_max_us = capabilities_.exposure_max_us;
     input.exposure_control = capabilities_.exposure_control && exposure_mode_ == ExposureMode::Auto;

@@ -38,7 +38,7 @@ UuvModel testUuv() {
 
 // A frame of noise (which compresses badly, as a camera's does) with exact, awkward metadata.
 std::shared_ptr<const FrameResult> resultFor(std::uint64_t sequence, int cv_type, int significant_bits, int width,
-                                             int height, const UuvModel* truth_for) {
+                                             int height, const UuvModel* truth_for, bool exposure_known = true) {
   auto frame = std::make_shared<Frame>();
   frame->image = cv::Mat(height, width, cv_type);
   cv::RNG rng(static_cast<std::uint64_t>(sequence) + 17);
@@ -49,6 +49,7 @@ std::shared_ptr<const FrameResult> resultFor(std::uint64_t sequence, int cv_type
   frame->exposure_us = 1234.5678901234567 + static_cast<double>(sequence) / 3.0;
   frame->gain_db = 0.1 * static_cast<double>(sequence);
   frame->significant_bits = significant_bits;
+  frame->exposure_known = exposure_known;
   if (truth_for) {
     auto truth = std::make_shared<GroundTruth>();
     truth->pose.position_m = Eigen::Vector3d(0.1, -0.2, 9.0 - 0.01 * static_cast<double>(sequence));
@@ -100,16 +101,19 @@ void TestRecordingWriter::readsBackFrameForFrame_data() {
   QTest::addColumn<int>("cv_type");
   QTest::addColumn<int>("significant_bits");
   QTest::addColumn<bool>("with_truth");
-  QTest::newRow("mono8 with truth") << CV_8UC1 << 8 << true;
-  QTest::newRow("mono 12 of 16 bits") << CV_16UC1 << 12 << false;
-  QTest::newRow("mono16") << CV_16UC1 << 16 << true;
-  QTest::newRow("colour bgr8") << CV_8UC3 << 8 << false;
+  QTest::addColumn<bool>("exposure_known");
+  QTest::newRow("mono8 with truth") << CV_8UC1 << 8 << true << true;
+  QTest::newRow("mono 12 of 16 bits") << CV_16UC1 << 12 << false << true;
+  QTest::newRow("mono16") << CV_16UC1 << 16 << true << true;
+  QTest::newRow("colour bgr8") << CV_8UC3 << 8 << false << true;
+  QTest::newRow("colour, exposure unknown (a video file)") << CV_8UC3 << 8 << false << false;
 }
 
 void TestRecordingWriter::readsBackFrameForFrame() {
   QFETCH(int, cv_type);
   QFETCH(int, significant_bits);
   QFETCH(bool, with_truth);
+  QFETCH(bool, exposure_known);
   QTemporaryDir dir;
   const QString directory = dir.filePath("recording");
   const UuvModel uuv = testUuv();
@@ -124,7 +128,8 @@ void TestRecordingWriter::readsBackFrameForFrame() {
   QVERIFY2(writer, writer.isOk() ? "" : writer.error().c_str());
   std::vector<std::shared_ptr<const FrameResult>> submitted;
   for (std::uint64_t sequence : {3u, 4u, 7u, 8u, 20u}) {  // gaps stay visible in the frame numbers
-    submitted.push_back(resultFor(sequence, cv_type, significant_bits, 64, 48, with_truth ? &uuv : nullptr));
+    submitted.push_back(
+        resultFor(sequence, cv_type, significant_bits, 64, 48, with_truth ? &uuv : nullptr, exposure_known));
     QVERIFY(writer.value()->submit(submitted.back(), RecordingWriter::Submit::WaitForRoom));
   }
   const Status finished = writer.value()->finish();
@@ -145,8 +150,11 @@ void TestRecordingWriter::readsBackFrameForFrame() {
     const Frame& read = *frame.value();
     QCOMPARE(read.sequence, original.sequence);
     QCOMPARE(read.timestamp_ns, original.timestamp_ns);
-    QCOMPARE(read.exposure_us, original.exposure_us);  // exactly, not to the written decimals
-    QCOMPARE(read.gain_db, original.gain_db);
+    QCOMPARE(read.exposure_known, exposure_known);
+    if (exposure_known) {
+      QCOMPARE(read.exposure_us, original.exposure_us);  // exactly, not to the written decimals
+      QCOMPARE(read.gain_db, original.gain_db);
+    }
     QCOMPARE(read.significant_bits, original.significant_bits);
     QCOMPARE(read.image.type(), original.image.type());
     QCOMPARE(cv::norm(read.image, original.image, cv::NORM_INF), 0.0);  // lossless

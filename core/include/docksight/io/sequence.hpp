@@ -61,6 +61,7 @@ struct SequenceFrameInfo final {
   std::optional<std::int64_t> timestamp_ns;  // exact, when frames.csv has the column
   double exposure_us = 0.0;
   double gain_db = 0.0;
+  bool exposure_known = true;  // false: exposure_us and gain_db were "nan" (a source that did not know)
   int significant_bits = 0;  // 0: the PNG's own depth (8 or 16)
 };
 

@@ -156,8 +156,8 @@ class Pipeline final {
   bool acquire(const FramePtr& frame, FrameResult& result) const;
   void runStages(const FramePtr& frame, FrameResult& result);
   DetectorInput detectorInputFor(const Frame& frame) const;
-  void track(double frame_time_s, double applied_exposure_us, cv::Size image_size, FrameResult& result,
-             StageLog& log);
+  void track(double frame_time_s, double applied_exposure_us, bool exposure_known, cv::Size image_size,
+             FrameResult& result, StageLog& log);
   std::vector<std::size_t> identificationCandidates(const FrameResult& result) const;
   std::optional<Pose> priorPose() const;
 
@@ -191,6 +191,7 @@ class Pipeline final {
   std::int64_t last_frame_ns_ = 0;
   std::chrono::steady_clock::time_point last_frame_processed_{};
   double last_exposure_us_ = 0.0;
+  bool last_exposure_known_ = true;
   double last_gain_db_ = 0.0;
   cv::Size last_image_size_{};
   bool frame_missing_ = false;  // since the last delivered frame
