@@ -23,7 +23,7 @@ using namespace docksight::core;
 
 namespace {
 
-constexpr int kFrames = 240;  // eight seconds at 30 fps
+constexpr int kFrames = 250;  // the whole docking approach
 
 struct Setup {
   std::unique_ptr<PluginRegistry> registry;
@@ -33,9 +33,11 @@ struct Setup {
   std::string error;
 };
 
-// The default pipeline on the docking approach at 1392x1040 (from 25 m, the LEDs in view within
-// a few seconds), with frames rendered ahead of time so that rendering does not count against
-// the camera's pace.
+// The default pipeline on the docking approach at 1392x1040, with frames rendered ahead of time
+// so that rendering does not count against the camera's pace. The scenario keeps its own frame
+// rate (its motion is defined per frame, and at 30 fps the tracker would still be initialising
+// when the approach ends): the frames are then fed at 30 fps, so the pipeline does the work of
+// tracking all the way in while the writer takes a 30 fps camera's stream.
 Setup makeSetup() {
   Setup setup;
   setup.registry = std::make_unique<PluginRegistry>(PluginContext{DOCKSIGHT_RESOURCE_DIR, {}});
@@ -47,7 +49,7 @@ Setup makeSetup() {
   }
   configuration->source = "simulator";
   configuration->parameters["simulator"] =
-      QJsonObject{{"scenario", "docking"}, {"camera", "camera-1392x1040"}, {"frame_rate_hz", 30.0}};
+      QJsonObject{{"scenario", "docking"}, {"camera", "camera-1392x1040"}};
   auto pipeline = Pipeline::create(*setup.registry, configuration.value());
   if (!pipeline) {
     setup.error = pipeline.error();
