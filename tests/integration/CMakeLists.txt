@@ -39,7 +39,12 @@ if(DOCKSIGHT_PLUGIN_ARAVIS)
     TIMEOUT 240)
   add_dependencies(tst_aravis_camera_loss docksight_source_aravis docksight_detector_threshold)
   # Both fake cameras answer on 127.0.0.1's GigE Vision port: never at the same time.
-  set_tests_properties(tst_aravis_source tst_aravis_camera_loss tst_record_aravis
+  # The default pipeline tracking the simulator's UUV through the fake camera, which then disappears
+  # and comes back.
+  docksight_add_qtest(tst_aravis_tracking SOURCES tst_aravis_tracking.cpp LIBRARIES PkgConfig::ARAVIS_TEST TIMEOUT 400)
+  add_dependencies(tst_aravis_tracking docksight_source_aravis docksight_detector_threshold docksight_detector_gradient
+    docksight_identifier_geometry docksight_solver_watt_lsq)
+  set_tests_properties(tst_aravis_source tst_aravis_camera_loss tst_record_aravis tst_aravis_tracking
     PROPERTIES RESOURCE_LOCK aravis_fake_camera_127_0_0_1)
 endif()
 
