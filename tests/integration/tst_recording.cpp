@@ -88,7 +88,9 @@ void TestRecording::replayGivesTheSameResults() {
   QVERIFY(!manifest.value("plugins").toArray().isEmpty());
 
   const QString replayed = work_.filePath("replayed.csv");
-  const Run process = runCli({"process", "--input", recording_, "--out", replayed});
+  // The recording's own configuration.json re-processes it with the settings that made it.
+  const Run process = runCli({"process", "--input", recording_, "--config", recording_ + "/configuration.json",
+                              "--out", replayed});
   QVERIFY2(process.exit_code == 0, process.err.constData());
   const Run compare = runCli({"compare", recording_ + "/results.csv", replayed});
   QVERIFY2(compare.exit_code == 0, compare.out.constData());
