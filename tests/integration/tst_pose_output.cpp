@@ -11,49 +11,18 @@
 #include <QRegularExpression>
 #include <QTemporaryDir>
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <poll.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include "docksight/cli_options.hpp"
 #include "docksight/io/pose_datagram.hpp"
 #include "docksight/pipeline/pipeline.hpp"
 #include "docksight/plugin_registry.hpp"
 #include "shipped_configuration.hpp"
+#include "udp_receiver.hpp"
 
 using namespace docksight::core;
 
 namespace {
 
-// A UDP socket bound to 127.0.0.1 on a free port.
-class Receiver final {
- public:
-  Receiver() {
-    fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    if (fd_ < 0 || ::bind(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) qFatal("cannot bind");
-    socklen_t length = sizeof address;
-    ::getsockname(fd_, reinterpret_cast<sockaddr*>(&address), &length);
-    port_ = ntohs(address.sin_port);
-  }
-  ~Receiver() { ::close(fd_); }
-  int port() const { return port_; }
-  QByteArray receive(int timeout_ms = 5000) {
-    pollfd waiting{fd_, POLLIN, 0};
-    if (::poll(&waiting, 1, timeout_ms) <= 0) return {};
-    QByteArray bytes(65536, '\0');
-    const ssize_t size = ::recv(fd_, bytes.data(), static_cast<std::size_t>(bytes.size()), 0);
-    return size < 0 ? QByteArray() : bytes.left(size);
-  }
-
- private:
-  int fd_ = -1;
-  int port_ = 0;
-};
+using Receiver = docksight::fixtures::UdpReceiver;
 
 bool sameOrBothNan(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 

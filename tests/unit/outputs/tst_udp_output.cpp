@@ -6,54 +6,17 @@
 
 #include <cmath>
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <poll.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include "docksight/io/pose_datagram.hpp"
 #include "docksight/units.hpp"
 #include "udp_output.hpp"
+#include "udp_receiver.hpp"
 
 using namespace docksight;
 using plugins::udp::UdpPoseOutput;
 
 namespace {
 
-// A UDP socket bound to 127.0.0.1 on a free port.
-class Receiver final {
- public:
-  Receiver() {
-    fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    address.sin_port = 0;
-    if (fd_ < 0 || ::bind(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) qFatal("cannot bind");
-    socklen_t length = sizeof address;
-    ::getsockname(fd_, reinterpret_cast<sockaddr*>(&address), &length);
-    port_ = ntohs(address.sin_port);
-  }
-  ~Receiver() { close(); }
-  void close() {
-    if (fd_ >= 0) ::close(fd_);
-    fd_ = -1;
-  }
-  int port() const { return port_; }
-  // The next datagram, waiting at most `timeout_ms`; empty when none came.
-  QByteArray receive(int timeout_ms = 5000) {
-    pollfd waiting{fd_, POLLIN, 0};
-    if (::poll(&waiting, 1, timeout_ms) <= 0) return {};
-    QByteArray bytes(65536, '\0');
-    const ssize_t size = ::recv(fd_, bytes.data(), static_cast<std::size_t>(bytes.size()), 0);
-    return size < 0 ? QByteArray() : bytes.left(size);
-  }
-
- private:
-  int fd_ = -1;
-  int port_ = 0;
-};
+using Receiver = docksight::fixtures::UdpReceiver;
 
 core::ParameterSet parametersFor(int port, const std::string& format, int every_nth_frame = 1) {
   core::ParameterSet values = core::defaults(plugins::udp::udpOutputParameterBinder().schema());
