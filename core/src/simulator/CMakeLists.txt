@@ -3,6 +3,7 @@ target_sources(docksight_core PRIVATE
   background_clutter.cpp
   electron_image.cpp
   led_emission.cpp
+  manual_pilot.cpp
   occlusion.cpp
   other_sources.cpp
   psf_raster.cpp
