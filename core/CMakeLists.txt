@@ -14,6 +14,9 @@ add_library(docksight_core SHARED
   src/stop_signals.cpp
   src/tracker_state.cpp
   src/uuv_model.cpp
+  src/docking/docking_envelope.cpp
+  src/docking/manual_run_summary.cpp
+  src/docking/pilot_commands.cpp
   src/io/csv.cpp
   src/io/json_file.cpp
   src/io/model_files.cpp

@@ -1,5 +1,6 @@
 add_subdirectory(core)
 add_subdirectory(simulator)
+add_subdirectory(docking)
 add_subdirectory(detection)
 add_subdirectory(pose)
 add_subdirectory(tracking)
