@@ -41,6 +41,12 @@ const core::ParameterBinder<SimulatorSettings>& simulatorParameterBinder() {
                                                 {"led_current_ma", &S::led_current_ma},
                                                 {"ambient", &S::ambient},
                                                 {"distractors", &S::distractors},
+                                                {"start_range_m", &S::start_range_m},
+                                                {"pilot_surge_mps", &S::pilot_surge_mps},
+                                                {"pilot_sway_mps", &S::pilot_sway_mps},
+                                                {"pilot_heave_mps", &S::pilot_heave_mps},
+                                                {"pilot_yaw_rate_dps", &S::pilot_yaw_rate_dps},
+                                                {"current_drift_mps", &S::current_drift_mps},
                                                 {"sun_glare", &S::sun_glare},
                                                 {"flashing", &S::flashing},
                                                 {"exposure_us", &S::exposure_us},
@@ -71,6 +77,7 @@ core::ScenarioOptions SimulatorSource::scenarioOptions() const {
   options.led_current_ma = overrideOf(settings_.led_current_ma);
   options.ambient_scale = overrideOf(settings_.ambient);
   options.distractor_count = settings_.distractors;
+  options.start_range_m = overrideOf(settings_.start_range_m);
   if (settings_.sun_glare) options.sun_glare = true;
   if (settings_.flashing) options.flashing = true;
   return options;
@@ -117,14 +124,58 @@ Status SimulatorSource::configure(const core::ParameterSet& parameters) {
     applyInitialExposure();
     return Status::ok();
   }
-  // Live: the conditions change from the next frame; a new scenario starts at its beginning.
-  auto scenario = core::makeScenario(settings_.scenario, scenarioOptions());
-  if (!scenario) {
+  // Live: the conditions change from the next frame; a new generated scenario starts at its
+  // beginning; the manual run keeps the UUV where the operator flew it unless its start range
+  // or the scenario changed.
+  const bool restart_manual = settings_.scenario != previous.scenario || settings_.start_range_m != previous.start_range_m;
+  if (auto prepared = prepareScenario(restart_manual); !prepared) {
     settings_ = previous;
-    return Status::error(std::string(kPluginId) + ": " + scenario.error());
+    return prepared;
   }
-  scenario_ = std::move(scenario).value();
   if (settings_.scenario != previous.scenario) next_index_ = 0;
+  return Status::ok();
+}
+
+core::PilotRates SimulatorSource::pilotRates() const {
+  return core::PilotRates{.surge_mps = settings_.pilot_surge_mps,
+                          .sway_mps = settings_.pilot_sway_mps,
+                          .heave_mps = settings_.pilot_heave_mps,
+                          .yaw_rate_dps = settings_.pilot_yaw_rate_dps};
+}
+
+core::Result<core::SceneConditions> SimulatorSource::manualConditions() const {
+  // The docking scenario's water, light and LEDs with the options over them; its first sample
+  // carries them (and the drifting fish the options ask for).
+  core::ScenarioOptions options = scenarioOptions();
+  options.frames = 1;
+  options.start_range_m.reset();
+  auto docking = core::makeScenario("docking", options);
+  if (!docking) return Status::error(std::string(kPluginId) + ": manual: " + docking.error());
+  const auto first = docking.value()->sample(0);
+  if (!first) return Status::error(std::string(kPluginId) + ": manual: the docking scenario has no conditions");
+  return first->conditions;
+}
+
+Status SimulatorSource::prepareScenario(bool restart_manual) {
+  if (manual()) {
+    const double start_range_m = settings_.start_range_m < 0.0 ? kManualStartRange_m : settings_.start_range_m;
+    if (auto why = core::ManualPilot::problemOf(pilot_.limits(), start_range_m))
+      return Status::error(std::string(kPluginId) + ": manual: " + *why);
+    auto conditions = manualConditions();
+    if (!conditions) return conditions.status();
+    manual_conditions_ = std::move(conditions).value();
+    if (restart_manual) {
+      pilot_.restart(start_range_m);
+      manual_frames_ = 0;
+    }
+    pilot_.setRates(pilotRates());
+    pilot_.setCurrentDrift(settings_.current_drift_mps);
+    scenario_.reset();
+    return Status::ok();
+  }
+  auto scenario = core::makeScenario(settings_.scenario, scenarioOptions());
+  if (!scenario) return Status::error(std::string(kPluginId) + ": " + scenario.error());
+  scenario_ = std::move(scenario).value();
   return Status::ok();
 }
 
@@ -134,8 +185,6 @@ Status SimulatorSource::open() {
   if (!models) return models.status();
   const auto& [camera, uuv] = models.value();
   const std::string& camera_name = settings_.camera;
-  auto scenario = core::makeScenario(settings_.scenario, scenarioOptions());
-  if (!scenario) return Status::error("simulator: " + scenario.error());
   std::unique_ptr<core::SceneRenderer> renderer;
   try {
     renderer = std::make_unique<core::SceneRenderer>(camera, uuv);
@@ -143,16 +192,20 @@ Status SimulatorSource::open() {
     return Status::error(std::string("simulator: cannot set up the renderer: ") + e.what());
   }
   if (auto why = renderer->problem()) return Status::error("simulator: " + *why);
+  if (auto prepared = prepareScenario(true); !prepared) return prepared;
   camera_ = camera;
   uuv_ = uuv;
-  scenario_ = std::move(scenario).value();
   renderer_ = std::move(renderer);
   next_index_ = 0;
   sequence_ = 0;
   loop_offset_ns_ = 0;
   open_ = true;
-  context_.info("simulator: scenario " + scenario_->name() + ", " + std::to_string(scenario_->frameCount()) +
-                " frames, camera " + camera_name);
+  last_timestamp_ns_.reset();
+  if (manual())
+    context_.info("simulator: scenario manual from " + std::to_string(pilot_.startRange()) + " m, camera " + camera_name);
+  else
+    context_.info("simulator: scenario " + scenario_->name() + ", " + std::to_string(scenario_->frameCount()) +
+                  " frames, camera " + camera_name);
   return Status::ok();
 }
 
@@ -179,13 +232,8 @@ Result<core::FramePtr> SimulatorSource::grab() {
   if (!open_ || !started_) return Status::error("simulator: grab() needs open() and start() first");
   const double frame_rate_hz = settings_.frame_rate_hz;
   const auto frame_period_ns = static_cast<std::int64_t>(std::llround(1e9 / frame_rate_hz));
-  if (next_index_ >= scenario_->frameCount()) {
-    if (!settings_.loop || scenario_->frameCount() == 0) return Status::endOfStream();
-    loop_offset_ns_ += static_cast<std::int64_t>(scenario_->frameCount()) * frame_period_ns;
-    next_index_ = 0;
-  }
-  const auto sample = scenario_->sample(next_index_);
-  if (!sample) return Status::endOfStream();
+  auto sample = nextSample(frame_period_ns);
+  if (!sample) return sample.status();
   core::RenderRequest request;
   request.pose = sample->pose;
   request.conditions = sample->conditions;
@@ -193,7 +241,7 @@ Result<core::FramePtr> SimulatorSource::grab() {
   request.gain_db = gain_db_;
   request.seed = static_cast<std::uint64_t>(settings_.seed);
   request.frame_index = sequence_;
-  request.timestamp_ns = sample->timestamp_ns + loop_offset_ns_;
+  request.timestamp_ns = sample->timestamp_ns;
 
   if (settings_.real_time) {
     // A camera delivers a frame per frame period, or per exposure when that is longer.
@@ -210,9 +258,35 @@ Result<core::FramePtr> SimulatorSource::grab() {
   }
   if (!frame) return frame.status();
   frame->camera_id = kPluginId;
-  ++next_index_;
+  last_timestamp_ns_ = request.timestamp_ns;
   ++sequence_;
   return core::FramePtr(std::make_shared<const core::Frame>(std::move(frame).value()));
+}
+
+Result<core::ScenarioSample> SimulatorSource::nextSample(std::int64_t frame_period_ns) {
+  if (manual()) {
+    if (settings_.frames > 0 && manual_frames_ >= static_cast<std::uint64_t>(settings_.frames)) return Status::endOfStream();
+    // One frame period of flight between frames, by frame time: the same rates give the same
+    // run however fast the frames are rendered. The run's first frame shows the start pose.
+    if (manual_frames_ > 0) pilot_.advance(static_cast<double>(frame_period_ns) * 1e-9);
+    core::ScenarioSample sample;
+    sample.pose = pilot_.pose();
+    sample.conditions = manual_conditions_;
+    sample.timestamp_ns = last_timestamp_ns_ ? *last_timestamp_ns_ + frame_period_ns : 0;
+    ++manual_frames_;
+    return sample;
+  }
+  if (!scenario_) return Status::error("simulator: no scenario");
+  if (next_index_ >= scenario_->frameCount()) {
+    if (!settings_.loop || scenario_->frameCount() == 0) return Status::endOfStream();
+    loop_offset_ns_ += static_cast<std::int64_t>(scenario_->frameCount()) * frame_period_ns;
+    next_index_ = 0;
+  }
+  auto sample = scenario_->sample(next_index_);
+  if (!sample) return Status::endOfStream();
+  sample->timestamp_ns += loop_offset_ns_;
+  ++next_index_;
+  return std::move(sample).value();
 }
 
 core::SourceCapabilities SimulatorSource::capabilities() const {

@@ -9,10 +9,15 @@
 
 #include "docksight/interfaces/frame_source.hpp"
 #include "docksight/parameter_binding.hpp"
+#include "docksight/simulator/manual_pilot.hpp"
 #include "docksight/simulator/scenario.hpp"
 #include "docksight/simulator/simulator.hpp"
 
 namespace docksight::plugins::simulator {
+
+// The scenario flown by the operator instead of generated (see ManualPilot).
+inline constexpr const char* kManualScenario = "manual";
+inline constexpr double kManualStartRange_m = 8.0;
 
 // Each member is a parameter of metadata.json. A negative condition keeps the scenario's own.
 struct SimulatorSettings final {
@@ -27,6 +32,12 @@ struct SimulatorSettings final {
   double led_current_ma{};
   double ambient{};
   int distractors{};
+  double start_range_m{};
+  double pilot_surge_mps{};
+  double pilot_sway_mps{};
+  double pilot_heave_mps{};
+  double pilot_yaw_rate_dps{};
+  double current_drift_mps{};
   bool sun_glare{};
   bool flashing{};
   double exposure_us{};
@@ -62,6 +73,15 @@ class SimulatorSource final : public core::FrameSource {
   // The camera and UUV models the parameters name.
   core::Result<std::pair<core::CameraModel, core::UuvModel>> loadModels() const;
   void applyInitialExposure();
+  bool manual() const { return settings_.scenario == kManualScenario; }
+  // Builds what the settings' scenario needs (the generated scenario, or the manual run's
+  // conditions) without touching the source until it all worked. `restart_manual` puts the
+  // pilot back at its start pose; otherwise only its rates and the conditions change.
+  core::Status prepareScenario(bool restart_manual);
+  core::Result<core::SceneConditions> manualConditions() const;
+  core::PilotRates pilotRates() const;
+  // The next frame's pose, conditions and timestamp, or end of stream.
+  core::Result<core::ScenarioSample> nextSample(std::int64_t frame_period_ns);
 
   core::PluginContext context_;
   SimulatorSettings settings_;
@@ -71,6 +91,10 @@ class SimulatorSource final : public core::FrameSource {
   core::UuvModel uuv_;
   std::unique_ptr<core::Scenario> scenario_;
   std::unique_ptr<core::SceneRenderer> renderer_;
+  core::ManualPilot pilot_;
+  core::SceneConditions manual_conditions_;
+  std::optional<std::int64_t> last_timestamp_ns_;  // of the last frame delivered
+  std::uint64_t manual_frames_ = 0;                // delivered since the manual run (re)started
   std::size_t next_index_ = 0;
   std::uint64_t sequence_ = 0;
   std::int64_t loop_offset_ns_ = 0;

@@ -107,6 +107,73 @@ class TestSimulatorSource final : public QObject {
     QVERIFY(source->grab().isOk());
   }
 
+  // Scenario manual: every frame advances the pilot by one frame period of frame time, so the
+  // truth moves by rate x period; a live rate or condition change keeps the pose, a new start
+  // range restarts the run; timestamps keep increasing across both.
+  void manualScenarioFliesByFrameTime() {
+    ParameterSet overrides;
+    overrides.set("scenario", std::string("manual"));
+    overrides.set("start_range_m", 6.0);
+    overrides.set("pilot_surge_mps", 0.5);
+    overrides.set("frame_rate_hz", 10.0);
+    auto source = makeSource(overrides);
+    QVERIFY(source && source->open() && source->start());
+    const auto grabTruth = [&source](std::int64_t* timestamp_ns = nullptr) -> Pose {
+      auto frame = source->grab();
+      if (!frame || !frame.value()->truth) qFatal("manual frame: %s", frame.status().message().c_str());
+      if (timestamp_ns) *timestamp_ns = frame.value()->timestamp_ns;
+      return frame.value()->truth->pose;
+    };
+    std::int64_t t = -1;
+    const Pose first = grabTruth(&t);
+    QCOMPARE(t, std::int64_t{0});
+    QVERIFY((first.position_m - Eigen::Vector3d(6.0, 0.0, 0.0)).norm() < 1e-12);
+    QVERIFY(std::abs(first.yaw_rad - M_PI) < 1e-12);
+    Pose pose;
+    for (int i = 0; i < 10; ++i) pose = grabTruth(&t);
+    QCOMPARE(t, std::int64_t{1'000'000'000});
+    QVERIFY2(std::abs(pose.position_m.x() - 5.5) < 1e-9, qPrintable(QString::number(pose.position_m.x())));
+
+    ParameterSet rates;
+    rates.set("pilot_surge_mps", 0.0);
+    rates.set("pilot_sway_mps", 0.2);
+    rates.set("depth_m", 10.0);
+    QVERIFY(source->configure(rates));
+    for (int i = 0; i < 5; ++i) pose = grabTruth(&t);
+    QVERIFY(std::abs(pose.position_m.x() - 5.5) < 1e-9);   // not back at the start
+    QVERIFY(std::abs(pose.position_m.y() + 0.1) < 1e-9);   // starboard is camera-left nose-on
+    QCOMPARE(t, std::int64_t{1'500'000'000});
+
+    ParameterSet restart;
+    restart.set("start_range_m", 4.0);
+    QVERIFY(source->configure(restart));
+    pose = grabTruth(&t);
+    QVERIFY((pose.position_m - Eigen::Vector3d(4.0, 0.0, 0.0)).norm() < 1e-12);
+    QCOMPARE(t, std::int64_t{1'600'000'000});
+  }
+
+  void manualScenarioEndsAfterItsFramesAndRestartsOnSwitch() {
+    ParameterSet overrides;
+    overrides.set("scenario", std::string("manual"));
+    overrides.set("frames", std::int64_t{3});
+    overrides.set("pilot_heave_mps", 1.0);
+    auto source = makeSource(overrides);
+    QVERIFY(source && source->open() && source->start());
+    for (int i = 0; i < 3; ++i) QVERIFY(source->grab());
+    QVERIFY(source->grab().status().code() == StatusCode::EndOfStream);
+    ParameterSet other;
+    other.set("scenario", std::string("static"));
+    QVERIFY(source->configure(other));
+    QVERIFY(source->grab());
+    ParameterSet back;
+    back.set("scenario", std::string("manual"));
+    QVERIFY(source->configure(back));
+    auto frame = source->grab();
+    QVERIFY(frame && frame.value()->truth);
+    // Back at the default start (8 m, on the axis) under the docking scenario's conditions.
+    QVERIFY((frame.value()->truth->pose.position_m - Eigen::Vector3d(8.0, 0.0, 0.0)).norm() < 1e-12);
+  }
+
   // A model that cannot be loaded is refused when it is configured: the host reads the models
   // before it opens the source.
   void badModelIsReported() {
