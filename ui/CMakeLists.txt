@@ -8,6 +8,7 @@
 add_library(docksight_ui SHARED
   src/panels/exposure_panel.cpp
   src/panels/log_scale.cpp
+  src/panels/manual_docking_panel.cpp
   src/panels/parameter_panel.cpp
   src/panels/parameter_variant.cpp
   src/panels/pose_plot_panel.cpp
@@ -32,6 +33,7 @@ add_library(docksight_ui SHARED
   src/video/video_panel.cpp
   src/video/video_view.cpp
   include/docksight/ui/panels/exposure_panel.hpp
+  include/docksight/ui/panels/manual_docking_panel.hpp
   include/docksight/ui/panels/parameter_panel.hpp
   include/docksight/ui/panels/pose_plot_panel.hpp
   include/docksight/ui/panels/tracker_panel.hpp

@@ -2,10 +2,13 @@
 # view, the screenshot) need a display and run through run_with_display.sh, which starts a
 # virtual X server (xvfb-run) when DISPLAY is unset.
 foreach(test frame_image ignore_mask log_scale video_view tracker_panel exposure_panel parameter_panel
-        health_bar pose_plot_panel console_options main_window)
+        health_bar pose_plot_panel console_options main_window manual_docking_panel)
   docksight_add_qtest(tst_${test} SOURCES tst_${test}.cpp LIBRARIES docksight::ui LABELS gui)
 endforeach()
 add_dependencies(tst_main_window docksight_detector_threshold docksight_detector_gradient)
+# A manual run flies the real simulator through the console's default pipeline.
+add_dependencies(tst_manual_docking_panel docksight_source_simulator docksight_detector_threshold
+  docksight_detector_gradient docksight_solver_watt_lsq)
 # The parameter panel builds an editor for a parameter the fixture plugin declares only in its metadata.
 target_compile_definitions(tst_parameter_panel PRIVATE DOCKSIGHT_FIXTURE_PLUGIN_DIR="${DOCKSIGHT_FIXTURE_PLUGIN_DIR}")
 add_dependencies(tst_parameter_panel docksight_fixture_plugins)

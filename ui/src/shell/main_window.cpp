@@ -15,6 +15,7 @@
 #include <QStatusBar>
 
 #include "docksight/ui/panels/exposure_panel.hpp"
+#include "docksight/ui/panels/manual_docking_panel.hpp"
 #include "docksight/ui/panels/parameter_panel.hpp"
 #include "docksight/ui/panels/parameter_variant.hpp"
 #include "docksight/ui/panels/pose_plot_panel.hpp"
@@ -67,6 +68,9 @@ MainWindow::MainWindow(std::shared_ptr<core::PluginRegistry> registry, QWidget* 
   splitDockWidget(scene_dock, tracker_dock, Qt::Vertical);
   splitDockWidget(tracker_dock, exposure_dock, Qt::Horizontal);
   tabifyDockWidget(exposure_dock, parameter_dock);
+  manual_ = new ManualDockingPanel(this);
+  QDockWidget* manual_dock = addPanel(manual_, tr("Manual docking"), Qt::RightDockWidgetArea);
+  tabifyDockWidget(parameter_dock, manual_dock);
   exposure_dock->raise();
   resizeDocks({video_dock, scene_dock}, {900, 700}, Qt::Horizontal);
   resizeDocks({video_dock, plot_dock}, {680, 240}, Qt::Vertical);
@@ -95,6 +99,8 @@ MainWindow::MainWindow(std::shared_ptr<core::PluginRegistry> registry, QWidget* 
           [this](const QString& owner, const QString& name, const QVariant& value) {
             if (session_) session_->runner().setParameter(owner.toStdString(), name.toStdString(), fromVariant(value));
           });
+
+  wireManualDocking(manual_dock);
 
   buildMenus();
   slow_timer_.setInterval(500);
@@ -323,6 +329,41 @@ void MainWindow::onResult(const std::shared_ptr<const core::FrameResult>& result
   tracker_->showResult(*result);
   exposure_->showResult(*result);
   plots_->showResult(*result);
+  manual_->showResult(*result);
+}
+
+void MainWindow::wireManualDocking(QDockWidget* dock) {
+  // The simulator source's owner name in the pipeline, and the scenario the operator flies.
+  static const std::string kSimulator = "simulator";
+  if (registry_) {
+    if (const auto* simulator = registry_->find(core::PluginKind::Source, kSimulator))
+      manual_->setSourceSchema(simulator->schema);
+  }
+  manual_->flyFrom(video_->view());
+  connect(manual_, &ManualDockingPanel::sourceParameterRequested, this, [this](const QString& name, const QVariant& value) {
+    if (session_ && session_->configuration().source == kSimulator)
+      session_->runner().setParameter(kSimulator, name.toStdString(), fromVariant(value));
+  });
+  connect(manual_, &ManualDockingPanel::manualRunRequested, this, [this] { (void)startManualRun(); });
+  // However the manual run was started (the panel, the Source menu, --scenario manual), the
+  // panel follows the source's values and counts the run from its first frame.
+  connect(this, &MainWindow::sessionStarted, this, [this, dock] {
+    if (!session_ || session_->configuration().source != kSimulator) return;
+    const core::ParameterSet values = session_->runner().valuesOf(kSimulator);
+    if (values.getString("scenario", "") != "manual") return;
+    manual_->setSourceValues(values);
+    manual_->beginRun();
+    dock->raise();
+    manual_->setFocus();
+  });
+}
+
+core::Status MainWindow::startManualRun() {
+  core::Configuration configuration = currentConfiguration();
+  configuration.source = "simulator";
+  configuration.parameters["simulator"].insert(QStringLiteral("scenario"), QStringLiteral("manual"));
+  configuration.parameters["simulator"].insert(QStringLiteral("real_time"), true);
+  return runConfiguration(configuration);
 }
 
 void MainWindow::refreshSlow() {

@@ -26,6 +26,7 @@ namespace docksight::ui {
 
 class ExposurePanel;
 class HealthBar;
+class ManualDockingPanel;
 class ParameterPanel;
 class PosePlotPanel;
 class ResultDispatcher;
@@ -48,6 +49,8 @@ class MainWindow final : public QMainWindow {
   core::Status runSession(std::unique_ptr<PipelineSession> session);
   // Stops the pipeline; the window stays open.
   void stopSession();
+  // Runs the simulator in scenario `manual` in real time (the Manual docking panel's Start).
+  core::Status startManualRun();
   PipelineSession* session() const { return session_.get(); }
 
   VideoPanel* videoPanel() const { return video_; }
@@ -56,6 +59,7 @@ class MainWindow final : public QMainWindow {
   ExposurePanel* exposurePanel() const { return exposure_; }
   ParameterPanel* parameterPanel() const { return parameters_; }
   PosePlotPanel* posePlotPanel() const { return plots_; }
+  ManualDockingPanel* manualDockingPanel() const { return manual_; }
   HealthBar* healthBar() const { return health_; }
   ResultDispatcher* dispatcher() const { return dispatcher_; }
 
@@ -86,6 +90,7 @@ class MainWindow final : public QMainWindow {
   QAction* addInputActions(QMenu* menu, const core::PluginInfo& info, const QString& prefix);
   DetectorStyles detectorStyles(const std::vector<std::string>& detector_ids) const;
   void saveScreenshot();
+  void wireManualDocking(QDockWidget* dock);
   void showMessage(const QString& message, bool error);
 
   std::shared_ptr<core::PluginRegistry> registry_;
@@ -97,6 +102,7 @@ class MainWindow final : public QMainWindow {
   ExposurePanel* exposure_ = nullptr;
   ParameterPanel* parameters_ = nullptr;
   PosePlotPanel* plots_ = nullptr;
+  ManualDockingPanel* manual_ = nullptr;
   HealthBar* health_ = nullptr;
   QLabel* message_ = nullptr;
   QMenu* source_menu_ = nullptr;
