@@ -333,7 +333,7 @@ void MainWindow::onResult(const std::shared_ptr<const core::FrameResult>& result
 }
 
 void MainWindow::wireManualDocking(QDockWidget* dock) {
-  // The simulator source's owner name in the pipeline, and the scenario the operator flies.
+  // The simulator source's owner name in the pipeline.
   static const std::string kSimulator = "simulator";
   if (registry_) {
     if (const auto* simulator = registry_->find(core::PluginKind::Source, kSimulator))
@@ -346,11 +346,16 @@ void MainWindow::wireManualDocking(QDockWidget* dock) {
   });
   connect(manual_, &ManualDockingPanel::manualRunRequested, this, [this] { (void)startManualRun(); });
   // However the manual run was started (the panel, the Source menu, --scenario manual), the
-  // panel follows the source's values and counts the run from its first frame.
+  // panel follows the source's values and counts the run from its first frame; any other
+  // session ends a manual run (its summary is shown).
   connect(this, &MainWindow::sessionStarted, this, [this, dock] {
-    if (!session_ || session_->configuration().source != kSimulator) return;
+    const bool manual = session_ && session_->configuration().source == kSimulator &&
+                        session_->runner().valuesOf(kSimulator).getString("scenario", "") == "manual";
+    if (!manual) {
+      if (manual_->runActive()) (void)manual_->endRun();
+      return;
+    }
     const core::ParameterSet values = session_->runner().valuesOf(kSimulator);
-    if (values.getString("scenario", "") != "manual") return;
     manual_->setSourceValues(values);
     manual_->beginRun();
     dock->raise();
