@@ -24,7 +24,89 @@ class TestPipelineRunner final : public QObject {
  private Q_SLOTS:
   void runsToTheEndAndKeepsEveryEvent();
   void sourceParametersChangeWhileRunning();
+  void pauseStopsResultsAndStepGivesOne();
+  void sinkReceivesEveryResultInOrder();
 };
+
+namespace {
+
+// The shipped pipeline on the simulator's static scenario, running free (not live): the runner
+// drops nothing of a source that is not live.
+std::unique_ptr<PipelineRunner> freeRunningSimulator(PluginRegistry& registry, int frames) {
+  registry.loadDirectory(PluginRegistry::defaultPluginDirectory());
+  Configuration configuration = docksight::fixtures::shippedConfiguration();
+  configuration.detectors = {"threshold"};
+  configuration.parameters["simulator"] =
+      QJsonObject{{"scenario", "static"}, {"frames", frames}, {"real_time", false}, {"loop", false}};
+  auto pipeline = Pipeline::create(registry, configuration);
+  if (!pipeline) qFatal("pipeline: %s", pipeline.error().c_str());
+  return std::make_unique<PipelineRunner>(std::move(pipeline).value());
+}
+
+}  // namespace
+
+// Paused, the runner grabs nothing (and reports no missing frame: the tracker does not go Lost
+// for a pause); step() gives exactly one result; resuming goes on.
+void TestPipelineRunner::pauseStopsResultsAndStepGivesOne() {
+  PluginRegistry registry(PluginContext{DOCKSIGHT_RESOURCE_DIR, {}});
+  auto runner = freeRunningSimulator(registry, 100000);
+  std::atomic<int> sunk{0};
+  (void)runner->addResultSink([&](std::shared_ptr<const FrameResult>) { ++sunk; });
+  runner->setPaused(true);  // before start: not one frame is grabbed
+  QSignalSpy results(runner.get(), &PipelineRunner::resultAvailable);
+  QVERIFY(runner->start());
+  QTest::qWait(300);
+  QCOMPARE(results.count(), 0);
+  QCOMPARE(sunk.load(), 0);
+  QCOMPARE(runner->counters().frames_acquired, std::uint64_t{0});
+
+  runner->step();
+  QTRY_COMPARE_WITH_TIMEOUT(results.count(), 1, 30000);
+  QTest::qWait(300);  // nothing more comes
+  QCOMPARE(results.count(), 1);
+  QCOMPARE(sunk.load(), 1);
+  auto first = runner->latestResult();  // re-arms the notification
+  QVERIFY(first && first->frame);
+  QCOMPARE(runner->counters().frames_missing, std::uint64_t{0});
+
+  runner->step();
+  runner->step();  // steps accumulate: two more frames, in order
+  QTRY_COMPARE_WITH_TIMEOUT(sunk.load(), 3, 30000);
+  QTest::qWait(300);
+  QCOMPARE(sunk.load(), 3);
+  QCOMPARE(runner->counters().frames_acquired, std::uint64_t{3});
+  QVERIFY(runner->isPaused());
+  QTRY_VERIFY_WITH_TIMEOUT(runner->latestResult() && runner->latestResult()->sequence == first->sequence + 2, 30000);
+
+  runner->setPaused(false);
+  QTRY_VERIFY_WITH_TIMEOUT(sunk.load() > 10, 30000);
+  runner->setPaused(true);
+  runner->step();  // a step while paused after running still gives frames one at a time
+  runner->stop();  // stop wakes a paused acquisition thread
+  QVERIFY(!runner->isRunning());
+}
+
+// The sink sees every processed result, in order, even when the views read only the newest.
+void TestPipelineRunner::sinkReceivesEveryResultInOrder() {
+  PluginRegistry registry(PluginContext{DOCKSIGHT_RESOURCE_DIR, {}});
+  constexpr int kFrames = 60;
+  auto runner = freeRunningSimulator(registry, kFrames);
+  std::mutex mutex;
+  std::vector<std::uint64_t> sequences;
+  (void)runner->addResultSink([&](std::shared_ptr<const FrameResult> result) {
+    std::lock_guard lock(mutex);
+    sequences.push_back(result->sequence);
+  });
+  QSignalSpy finished(runner.get(), &PipelineRunner::sourceFinished);
+  QVERIFY(runner->start());
+  QTRY_VERIFY_WITH_TIMEOUT(finished.count() >= 1, 120000);
+  QTRY_COMPARE_WITH_TIMEOUT(runner->counters().frames_processed, std::uint64_t{kFrames}, 30000);
+  runner->stop();
+  QCOMPARE(runner->counters().frames_dropped, std::uint64_t{0});  // not live: nothing dropped
+  std::lock_guard lock(mutex);
+  QCOMPARE(sequences.size(), std::size_t{kFrames});
+  for (std::size_t i = 1; i < sequences.size(); ++i) QCOMPARE(sequences[i], sequences[i - 1] + 1);
+}
 
 // A live change of a source parameter is validated on the processing side and applied by the
 // acquisition thread between grabs; the values in force show it.

@@ -48,7 +48,13 @@ Status PipelineRunner::start() {
 void PipelineRunner::stop() {
   if (!running_.exchange(false)) return;
   stopping_ = true;
+  // Under each waiter's mutex, so that none checks stopping_ just before it is set and then
+  // sleeps through the notification.
+  { std::lock_guard lock(pause_mutex_); }
+  pause_changed_.notify_all();
+  { std::lock_guard lock(frame_mutex_); }
   frame_ready_.notify_all();
+  frame_taken_.notify_all();
   if (acquisition_thread_.joinable()) acquisition_thread_.join();
   {
     std::lock_guard lock(frame_mutex_);
@@ -75,6 +81,12 @@ void PipelineRunner::acquisitionLoop() {
   RateMeter rate;
   SourceHealth health;
   while (!stopping_) {
+    {
+      std::unique_lock lock(pause_mutex_);
+      pause_changed_.wait(lock, [this] { return stopping_ || !paused_ || steps_ > 0; });
+      if (stopping_) break;
+      if (paused_) --steps_;
+    }
     SourceCommands commands;
     {
       std::lock_guard lock(commands_mutex_);
@@ -130,9 +142,14 @@ void PipelineRunner::acquisitionLoop() {
       Q_EMIT sourceFinished(QString::fromStdString(frame.error()));
       return;
     }
+    // A source that is not live waits for its reader: nothing of it is dropped. Read here, on
+    // the thread that talks to the source, since a live parameter change may change it.
+    const bool waits_for_reader = !pipeline_->source()->capabilities().live;
     bool dropped = false;
     {
-      std::lock_guard lock(frame_mutex_);
+      std::unique_lock lock(frame_mutex_);
+      if (waits_for_reader) frame_taken_.wait(lock, [this] { return !waiting_frame_ || stopping_; });
+      if (stopping_) return;
       dropped = static_cast<bool>(waiting_frame_);
       waiting_frame_ = frame.value();
     }
@@ -161,6 +178,7 @@ void PipelineRunner::processingLoop() {
       missing_frame_.reset();
       source_events.swap(source_events_);
     }
+    frame_taken_.notify_one();
     std::deque<std::function<Status(Pipeline&)>> commands;
     {
       std::lock_guard lock(commands_mutex_);
@@ -201,8 +219,47 @@ void PipelineRunner::processingLoop() {
         if (events_.size() > kEventHistory) events_.pop_front();
       }
     }
+    {
+      std::lock_guard lock(sink_mutex_);
+      for (const auto& [id, sink] : sinks_) sink(result);
+    }
     if (!notify_pending_.exchange(true)) Q_EMIT resultAvailable();
   }
+}
+
+void PipelineRunner::setPaused(bool paused) {
+  {
+    std::lock_guard lock(pause_mutex_);
+    paused_ = paused;
+    steps_ = 0;
+  }
+  pause_changed_.notify_all();
+}
+
+bool PipelineRunner::isPaused() const {
+  std::lock_guard lock(pause_mutex_);
+  return paused_;
+}
+
+void PipelineRunner::step() {
+  {
+    std::lock_guard lock(pause_mutex_);
+    if (!paused_) return;
+    ++steps_;
+  }
+  pause_changed_.notify_all();
+}
+
+std::uint64_t PipelineRunner::addResultSink(ResultSink sink) {
+  std::lock_guard lock(sink_mutex_);
+  const std::uint64_t id = next_sink_id_++;
+  if (sink) sinks_[id] = std::move(sink);
+  return id;
+}
+
+void PipelineRunner::removeResultSink(std::uint64_t id) {
+  std::lock_guard lock(sink_mutex_);
+  sinks_.erase(id);
 }
 
 std::shared_ptr<const FrameResult> PipelineRunner::latestResult() const {

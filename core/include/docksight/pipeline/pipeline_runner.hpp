@@ -4,6 +4,12 @@
 // frame wins: when processing falls behind, the waiting frame is replaced and counted as
 // dropped; when a view falls behind, it simply reads the newest result. Nothing here waits for
 // a view. Threads stop cooperatively.
+//
+// Two exceptions to "the newest wins": a source that is not live (a recording played as fast as
+// possible, the simulator running free) is never dropped from, acquisition waits for processing
+// instead, so that replaying a recording processes every frame of it; and a result sink
+// (addResultSink) receives every processed result, in order, for a consumer that must see them
+// all (the recorder).
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -63,6 +69,23 @@ class PipelineRunner final : public QObject {
   void stop();
   bool isRunning() const { return running_.load(); }
 
+  // Pause stops grabbing: no frame is taken from the source, and no missing frame is reported
+  // to the tracker (a pause is not a camera timeout, the tracker does not go Lost). A frame
+  // already grabbed is still processed. May be set before start(). step() grabs exactly one
+  // frame while paused (steps accumulate); it does nothing when not paused.
+  void setPaused(bool paused);
+  bool isPaused() const;
+  void step();
+
+  // A sink is called on the processing thread with every result, frame or missing frame, in
+  // processing order, after latestResult() shows it. It holds up processing while it runs, so
+  // it must hand the result on and return (the recorder queues it). Any number may be added;
+  // removeResultSink returns once a running call to that sink has returned. May be used before
+  // start() and after stop().
+  using ResultSink = std::function<void(std::shared_ptr<const FrameResult>)>;
+  std::uint64_t addResultSink(ResultSink sink);
+  void removeResultSink(std::uint64_t id);
+
   std::shared_ptr<const FrameResult> latestResult() const;
   RunnerCounters counters() const;
   // Events with index >= `cursor` (oldest first, at most the last kEventHistory), and moves
@@ -116,8 +139,18 @@ class PipelineRunner final : public QObject {
   mutable std::atomic<bool> notify_pending_{false};  // re-armed by latestResult()
   std::atomic<ExposureMode> exposure_mode_{ExposureMode::Auto};
 
+  mutable std::mutex pause_mutex_;
+  std::condition_variable pause_changed_;
+  bool paused_ = false;
+  std::uint64_t steps_ = 0;  // frames step() allows while paused
+
+  std::mutex sink_mutex_;
+  std::map<std::uint64_t, ResultSink> sinks_;
+  std::uint64_t next_sink_id_ = 1;
+
   mutable std::mutex frame_mutex_;
   std::condition_variable frame_ready_;
+  std::condition_variable frame_taken_;  // a source that is not live waits on it
   FramePtr waiting_frame_;
   bool source_done_ = false;
   // A grab that gave no frame, for the processing thread: why, and when (the newest wins).
