@@ -4,6 +4,7 @@
 #include <QtTest>
 
 #include <QElapsedTimer>
+#include <QJsonObject>
 #include <QTemporaryDir>
 
 #include "docksight/io/model_files.hpp"
@@ -63,6 +64,49 @@ class TestSequenceSource final : public QObject {
     ParameterSet bad;
     bad.set("max_gap_s", -1.0);
     QVERIFY(!source.value()->configure(bad));
+  }
+
+  // speed (the console's replay speed) is declared once, in metadata.json, from 0.25x to 8x;
+  // outside that, or not a number, the source refuses it and says which parameter.
+  void speedIsValidated_data() {
+    QTest::addColumn<QVariant>("speed");
+    QTest::addColumn<bool>("accepted");
+    QTest::newRow("quarter") << QVariant(0.25) << true;
+    QTest::newRow("double") << QVariant(2.0) << true;
+    QTest::newRow("eight") << QVariant(8.0) << true;
+    QTest::newRow("zero") << QVariant(0.0) << false;
+    QTest::newRow("negative") << QVariant(-1.0) << false;
+    QTest::newRow("too fast") << QVariant(8.5) << false;
+    QTest::newRow("text") << QVariant(QStringLiteral("fast")) << false;
+  }
+  void speedIsValidated() {
+    QFETCH(QVariant, speed);
+    QFETCH(bool, accepted);
+    PluginRegistry registry(PluginContext{DOCKSIGHT_RESOURCE_DIR, {}});
+    registry.loadDirectory(PluginRegistry::defaultPluginDirectory());
+    const PluginInfo* info = registry.find(PluginKind::Source, "sequence");
+    QVERIFY(info);
+    const ParameterSpec* spec = findSpec(info->schema, "speed");
+    QVERIFY(spec);
+    auto source = registry.createSource("sequence");
+    QVERIFY(source);
+    QJsonObject json;
+    json.insert("speed", QJsonValue::fromVariant(speed));
+    // The host checks values against the schema before configure(); the source's own binder
+    // checks them again.
+    auto parsed = parametersFromJson(info->schema, json, "sequence");
+    QCOMPARE(parsed.isOk(), accepted);
+    if (!accepted) {
+      QVERIFY2(QString::fromStdString(parsed.error()).contains("speed"), parsed.error().c_str());
+      ParameterSet raw;
+      if (speed.typeId() == QMetaType::Double) raw.set("speed", speed.toDouble());
+      else raw.set("speed", speed.toString().toStdString());
+      const Status refused = source.value()->configure(raw);
+      QVERIFY(!refused);
+      QVERIFY2(QString::fromStdString(refused.message()).contains("speed"), refused.message().c_str());
+    } else {
+      QVERIFY2(source.value()->configure(parsed.value()), "an accepted speed configures the source");
+    }
   }
 };
 

@@ -15,6 +15,7 @@ const core::ParameterBinder<SequenceSettings>& sequenceParameterBinder() {
   static const core::ParameterBinder<S> binder(core::schemaFromMetadataJson(kMetadataJson),
                                                {{"path", &S::path},
                                                 {"real_time", &S::real_time},
+                                                {"speed", &S::speed},
                                                 {"max_gap_s", &S::max_gap_s},
                                                 {"loop", &S::loop},
                                                 {"start_frame", &S::start_frame},
@@ -93,7 +94,8 @@ core::Result<core::FramePtr> SequenceSource::grab() {
     if (!last_due_) {
       last_due_ = now;
     } else {
-      const double gap_s = std::clamp(t_s - last_timestamp_s_, 0.0, settings_.max_gap_s);
+      // The schema keeps speed within 0.25..8, so the division is safe.
+      const double gap_s = std::clamp((t_s - last_timestamp_s_) / settings_.speed, 0.0, settings_.max_gap_s);
       auto due = *last_due_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                   std::chrono::duration<double>(gap_s));
       if (due < now - std::chrono::seconds(1)) due = now;

@@ -16,6 +16,7 @@ namespace docksight::plugins::sequence {
 struct SequenceSettings final {
   std::string path;
   bool real_time{};
+  double speed{};
   double max_gap_s{};
   bool loop{};
   std::size_t start_frame{};
