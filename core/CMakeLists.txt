@@ -20,6 +20,8 @@ add_library(docksight_core SHARED
   src/io/output_file.cpp
   src/io/recording_description.cpp
   src/io/recording_writer.cpp
+  src/io/recorded_results.cpp
+  src/io/replay_difference.cpp
   src/io/results_comparison.cpp
   src/io/sequence.cpp
   src/io/truth_csv.cpp

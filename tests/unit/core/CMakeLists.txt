@@ -13,6 +13,7 @@ target_compile_definitions(tst_plugin_registry PRIVATE
 add_dependencies(tst_plugin_registry docksight_fixture_plugins)
 docksight_add_qtest(tst_recording_writer SOURCES tst_recording_writer.cpp)
 docksight_add_qtest(tst_results_comparison SOURCES tst_results_comparison.cpp)
+docksight_add_qtest(tst_replay_difference SOURCES tst_replay_difference.cpp)
 # The pose datagram; it also reads the fuzz seeds written from README's byte layout.
 docksight_add_qtest(tst_pose_datagram SOURCES tst_pose_datagram.cpp)
 target_compile_definitions(tst_pose_datagram PRIVATE
