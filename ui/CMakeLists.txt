@@ -11,6 +11,8 @@ add_library(docksight_ui SHARED
   src/panels/parameter_panel.cpp
   src/panels/parameter_variant.cpp
   src/panels/pose_plot_panel.cpp
+  src/panels/recording_panel.cpp
+  src/panels/replay_panel.cpp
   src/panels/state_timeline.cpp
   src/panels/state_timeline.hpp
   src/panels/tracker_panel.cpp
@@ -18,6 +20,9 @@ add_library(docksight_ui SHARED
   src/scene/scene_view.cpp
   src/scene/vtk_render_widget.cpp
   src/session/pipeline_session.cpp
+  src/session/recording_controller.cpp
+  src/session/replay_controller.cpp
+  src/session/session_configuration.cpp
   src/session/result_dispatcher.cpp
   src/session/result_summary.cpp
   src/shell/console_options.cpp
@@ -34,11 +39,16 @@ add_library(docksight_ui SHARED
   include/docksight/ui/panels/exposure_panel.hpp
   include/docksight/ui/panels/parameter_panel.hpp
   include/docksight/ui/panels/pose_plot_panel.hpp
+  include/docksight/ui/panels/recording_panel.hpp
+  include/docksight/ui/panels/replay_panel.hpp
   include/docksight/ui/panels/tracker_panel.hpp
   include/docksight/ui/scene/scene_panel.hpp
   include/docksight/ui/scene/scene_view.hpp
   include/docksight/ui/scene/vtk_render_widget.hpp
   include/docksight/ui/session/pipeline_session.hpp
+  include/docksight/ui/session/recording_controller.hpp
+  include/docksight/ui/session/replay_controller.hpp
+  include/docksight/ui/session/session_configuration.hpp
   include/docksight/ui/session/result_dispatcher.hpp
   include/docksight/ui/shell/health_bar.hpp
   include/docksight/ui/shell/main_window.hpp

@@ -3,6 +3,8 @@
 // scenario in real time) and shows the window.
 // Unattended runs: --quit-after-s N quits after N seconds, --screenshot FILE saves the whole
 // window first, --summary prints a line of tracker state and pose every second.
+// --replay DIR opens a recording as File > Open recording... does (the configuration it was
+// made with, the recorded results beside the new ones) instead of the configured source.
 #include <cstdio>
 #include <memory>
 
@@ -47,6 +49,8 @@ int main(int argc, char** argv) {
   parser.addHelpOption();
   parser.addVersionOption();
   docksight::ui::addConsoleOptions(parser);
+  parser.addOption({"replay", "Replay the recording in DIR (as File > Open recording...) instead of running the source.",
+                    "dir"});
   parser.process(app);
   // The plugins first: which source takes --input or --scenario is in their metadata.
   const auto registry = docksight::ui::makeDefaultRegistry();
@@ -58,7 +62,9 @@ int main(int argc, char** argv) {
 
   docksight::ui::MainWindow window(registry);
   window.show();
-  if (auto started = window.runConfiguration(options->configuration); !started) {
+  const auto started = parser.isSet("replay") ? window.openRecording(parser.value("replay"))
+                                              : window.runConfiguration(options->configuration);
+  if (!started) {
     std::fprintf(stderr, "docksight: %s\n", started.message().c_str());
     if (options->quit_after_s) return 1;  // unattended: nothing to look at
   }

@@ -9,6 +9,10 @@ add_dependencies(tst_main_window docksight_detector_threshold docksight_detector
 # The parameter panel builds an editor for a parameter the fixture plugin declares only in its metadata.
 target_compile_definitions(tst_parameter_panel PRIVATE DOCKSIGHT_FIXTURE_PLUGIN_DIR="${DOCKSIGHT_FIXTURE_PLUGIN_DIR}")
 add_dependencies(tst_parameter_panel docksight_fixture_plugins)
+# Recording a simulator run and replaying it through the console.
+docksight_add_qtest(tst_recording_replay SOURCES tst_recording_replay.cpp LIBRARIES docksight::ui LABELS gui TIMEOUT 600)
+add_dependencies(tst_recording_replay docksight_source_simulator docksight_source_sequence docksight_detector_threshold
+  docksight_detector_gradient docksight_identifier_geometry docksight_solver_watt_lsq)
 # Which source takes --input or --scenario is read from the source plugins.
 add_dependencies(tst_console_options docksight_source_simulator docksight_source_sequence)
 
@@ -42,7 +46,7 @@ docksight_add_gl_test(tst_console_screenshot SOURCES tst_console_screenshot.cpp
 # suppress by name. Leak checking is off for them alone; ASan's memory errors and UBSan still
 # apply, and every other test keeps leak checking.
 if(DOCKSIGHT_SANITIZE)
-  foreach(test tst_main_window tst_scene_view tst_console_screenshot)
+  foreach(test tst_main_window tst_recording_replay tst_scene_view tst_console_screenshot)
     set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT
       "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:detect_odr_violation=0")
   endforeach()

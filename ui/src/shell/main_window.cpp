@@ -18,8 +18,12 @@
 #include "docksight/ui/panels/parameter_panel.hpp"
 #include "docksight/ui/panels/parameter_variant.hpp"
 #include "docksight/ui/panels/pose_plot_panel.hpp"
+#include "docksight/ui/panels/recording_panel.hpp"
+#include "docksight/ui/panels/replay_panel.hpp"
 #include "docksight/ui/panels/tracker_panel.hpp"
 #include "docksight/ui/scene/scene_panel.hpp"
+#include "docksight/ui/session/recording_controller.hpp"
+#include "docksight/ui/session/replay_controller.hpp"
 #include "docksight/ui/session/result_dispatcher.hpp"
 #include "docksight/ui/shell/console_options.hpp"
 #include "docksight/ui/shell/health_bar.hpp"
@@ -67,6 +71,16 @@ MainWindow::MainWindow(std::shared_ptr<core::PluginRegistry> registry, QWidget* 
   splitDockWidget(scene_dock, tracker_dock, Qt::Vertical);
   splitDockWidget(tracker_dock, exposure_dock, Qt::Horizontal);
   tabifyDockWidget(exposure_dock, parameter_dock);
+  // Recording and replay: their own docks beside the parameters.
+  recording_ = new RecordingController(this);
+  recording_panel_ = new RecordingPanel(recording_, this);
+  replay_ = new ReplayController(
+      registry_, [this](std::unique_ptr<PipelineSession> session) { return runSession(std::move(session)); }, this);
+  replay_panel_ = new ReplayPanel(replay_, this);
+  QDockWidget* recording_dock = addPanel(recording_panel_, tr("Recording"), Qt::RightDockWidgetArea);
+  replay_dock_ = addPanel(replay_panel_, tr("Replay"), Qt::RightDockWidgetArea);
+  tabifyDockWidget(parameter_dock, recording_dock);
+  tabifyDockWidget(recording_dock, replay_dock_);
   exposure_dock->raise();
   resizeDocks({video_dock, scene_dock}, {900, 700}, Qt::Horizontal);
   resizeDocks({video_dock, plot_dock}, {680, 240}, Qt::Vertical);
@@ -95,6 +109,18 @@ MainWindow::MainWindow(std::shared_ptr<core::PluginRegistry> registry, QWidget* 
           [this](const QString& owner, const QString& name, const QVariant& value) {
             if (session_) session_->runner().setParameter(owner.toStdString(), name.toStdString(), fromVariant(value));
           });
+
+  connect(recording_panel_, &RecordingPanel::recordRequested, this, [this](const QString& directory) {
+    const core::Status started = session_ ? recording_->start(*session_, directory)
+                                          : core::Status::error("no pipeline is running: nothing to record");
+    if (!started) recording_panel_->showError(QString::fromStdString(started.message()));
+  });
+  connect(recording_panel_, &RecordingPanel::stopRequested, recording_, &RecordingController::stop);
+  connect(replay_panel_, &ReplayPanel::openRequested, this, [this] {
+    const QString directory = QFileDialog::getExistingDirectory(this, tr("Open recording"));
+    if (!directory.isEmpty()) (void)openRecording(directory);
+  });
+  connect(this, &MainWindow::sessionStarted, replay_, [this] { replay_->attach(session_.get()); });
 
   buildMenus();
   slow_timer_.setInterval(500);
@@ -129,6 +155,10 @@ void MainWindow::buildMenus() {
       first_open = false;
     }
   }
+  file->addAction(tr("Open recording..."), this, [this] {
+    const QString directory = QFileDialog::getExistingDirectory(this, tr("Open recording"));
+    if (!directory.isEmpty()) (void)openRecording(directory);
+  });
   file->addAction(tr("Save screenshot..."), QKeySequence(tr("Ctrl+S")), this, &MainWindow::saveScreenshot);
   file->addSeparator();
   file->addAction(tr("Quit"), QKeySequence::Quit, this, &QWidget::close);
@@ -263,6 +293,20 @@ void MainWindow::stopSession() {
   for (auto& connection : session_connections_) disconnect(connection);
   session_connections_.clear();
   if (session_) session_->stop();
+  // A recording belongs to its session; it ends after the pipeline, with every processed frame.
+  (void)recording_->stop();
+}
+
+core::Status MainWindow::openRecording(const QString& directory) {
+  auto base = consoleDefaultConfiguration();
+  const core::Status opened = base ? replay_->open(directory, base.value()) : base.status();
+  if (!opened) {
+    showMessage(QString::fromStdString(opened.message()), true);
+    Q_EMIT sessionFailed(QString::fromStdString(opened.message()));
+    return opened;
+  }
+  replay_dock_->raise();
+  return opened;
 }
 
 void MainWindow::wireSession() {
@@ -322,7 +366,10 @@ void MainWindow::onResult(const std::shared_ptr<const core::FrameResult>& result
   scene_->showResult(*result);
   tracker_->showResult(*result);
   exposure_->showResult(*result);
-  plots_->showResult(*result);
+  const core::RecordedFrameResult* recorded =
+      replay_->isActive() && replay_->recorded() ? replay_->recorded()->find(result->sequence) : nullptr;
+  plots_->showResult(*result, recorded);
+  replay_->noteResult(*result);
 }
 
 void MainWindow::refreshSlow() {

@@ -28,6 +28,10 @@ class ExposurePanel;
 class HealthBar;
 class ParameterPanel;
 class PosePlotPanel;
+class RecordingController;
+class RecordingPanel;
+class ReplayController;
+class ReplayPanel;
 class ResultDispatcher;
 class ScenePanel;
 class TrackerPanel;
@@ -49,6 +53,9 @@ class MainWindow final : public QMainWindow {
   // Stops the pipeline; the window stays open.
   void stopSession();
   PipelineSession* session() const { return session_.get(); }
+  // Replays the recording in `directory` (File > Open recording..., --replay DIR) with the
+  // configuration it was made with; see ReplayController.
+  core::Status openRecording(const QString& directory);
 
   VideoPanel* videoPanel() const { return video_; }
   ScenePanel* scenePanel() const { return scene_; }
@@ -57,6 +64,10 @@ class MainWindow final : public QMainWindow {
   ParameterPanel* parameterPanel() const { return parameters_; }
   PosePlotPanel* posePlotPanel() const { return plots_; }
   HealthBar* healthBar() const { return health_; }
+  RecordingController* recordingController() const { return recording_; }
+  RecordingPanel* recordingPanel() const { return recording_panel_; }
+  ReplayController* replayController() const { return replay_; }
+  ReplayPanel* replayPanel() const { return replay_panel_; }
   ResultDispatcher* dispatcher() const { return dispatcher_; }
 
  Q_SIGNALS:
@@ -98,6 +109,11 @@ class MainWindow final : public QMainWindow {
   ParameterPanel* parameters_ = nullptr;
   PosePlotPanel* plots_ = nullptr;
   HealthBar* health_ = nullptr;
+  RecordingController* recording_ = nullptr;
+  RecordingPanel* recording_panel_ = nullptr;
+  ReplayController* replay_ = nullptr;
+  ReplayPanel* replay_panel_ = nullptr;
+  QDockWidget* replay_dock_ = nullptr;
   QLabel* message_ = nullptr;
   QMenu* source_menu_ = nullptr;
   QMenu* plugins_menu_ = nullptr;
