@@ -29,6 +29,10 @@ class HealthBar;
 class ManualDockingPanel;
 class ParameterPanel;
 class PosePlotPanel;
+class RecordingController;
+class RecordingPanel;
+class ReplayController;
+class ReplayPanel;
 class ResultDispatcher;
 class ScenePanel;
 class TrackerPanel;
@@ -52,6 +56,9 @@ class MainWindow final : public QMainWindow {
   // Runs the simulator in scenario `manual` in real time (the Manual docking panel's Start).
   core::Status startManualRun();
   PipelineSession* session() const { return session_.get(); }
+  // Replays the recording in `directory` (File > Open recording..., --replay DIR) with the
+  // configuration it was made with; see ReplayController.
+  core::Status openRecording(const QString& directory);
 
   VideoPanel* videoPanel() const { return video_; }
   ScenePanel* scenePanel() const { return scene_; }
@@ -61,6 +68,10 @@ class MainWindow final : public QMainWindow {
   PosePlotPanel* posePlotPanel() const { return plots_; }
   ManualDockingPanel* manualDockingPanel() const { return manual_; }
   HealthBar* healthBar() const { return health_; }
+  RecordingController* recordingController() const { return recording_; }
+  RecordingPanel* recordingPanel() const { return recording_panel_; }
+  ReplayController* replayController() const { return replay_; }
+  ReplayPanel* replayPanel() const { return replay_panel_; }
   ResultDispatcher* dispatcher() const { return dispatcher_; }
 
  Q_SIGNALS:
@@ -104,6 +115,11 @@ class MainWindow final : public QMainWindow {
   PosePlotPanel* plots_ = nullptr;
   ManualDockingPanel* manual_ = nullptr;
   HealthBar* health_ = nullptr;
+  RecordingController* recording_ = nullptr;
+  RecordingPanel* recording_panel_ = nullptr;
+  ReplayController* replay_ = nullptr;
+  ReplayPanel* replay_panel_ = nullptr;
+  QDockWidget* replay_dock_ = nullptr;
   QLabel* message_ = nullptr;
   QMenu* source_menu_ = nullptr;
   QMenu* plugins_menu_ = nullptr;
