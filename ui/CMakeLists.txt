@@ -17,6 +17,8 @@ add_library(docksight_ui SHARED
   src/scene/scene_panel.cpp
   src/scene/scene_view.cpp
   src/scene/vtk_render_widget.cpp
+  src/session/alarm_conditions.cpp
+  src/session/event_log.cpp
   src/session/pipeline_session.cpp
   src/session/result_dispatcher.cpp
   src/session/result_summary.cpp
@@ -38,6 +40,8 @@ add_library(docksight_ui SHARED
   include/docksight/ui/scene/scene_panel.hpp
   include/docksight/ui/scene/scene_view.hpp
   include/docksight/ui/scene/vtk_render_widget.hpp
+  include/docksight/ui/session/alarm_conditions.hpp
+  include/docksight/ui/session/event_log.hpp
   include/docksight/ui/session/pipeline_session.hpp
   include/docksight/ui/session/result_dispatcher.hpp
   include/docksight/ui/shell/health_bar.hpp

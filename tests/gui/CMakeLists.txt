@@ -2,7 +2,7 @@
 # view, the screenshot) need a display and run through run_with_display.sh, which starts a
 # virtual X server (xvfb-run) when DISPLAY is unset.
 foreach(test frame_image ignore_mask log_scale video_view tracker_panel exposure_panel parameter_panel
-        health_bar pose_plot_panel console_options main_window)
+        health_bar pose_plot_panel console_options main_window event_log alarm_conditions)
   docksight_add_qtest(tst_${test} SOURCES tst_${test}.cpp LIBRARIES docksight::ui LABELS gui)
 endforeach()
 add_dependencies(tst_main_window docksight_detector_threshold docksight_detector_gradient)
