@@ -4,7 +4,9 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QSpinBox>
 
 #include "docksight/plugin_registry.hpp"
@@ -119,6 +121,85 @@ class TestParameterPanel : public QObject {
     QCOMPARE(qobject_cast<QDoubleSpinBox*>(panel.editor("threshold", "percentile"))->value(), 99.0);
     QCOMPARE(qobject_cast<QSpinBox*>(panel.editor("threshold", "erode_px"))->value(), 7);
     QCOMPARE(qobject_cast<QComboBox*>(panel.editor("threshold", "channel"))->currentText(), QStringLiteral("blue"));
+  }
+
+  // A value that differs from the default is marked (dot, bold name, the default in the
+  // tooltip), whether the pipeline reports it or the operator types it; back at the default, the
+  // mark goes.
+  void changedValuesAreMarked_data() {
+    QTest::addColumn<QString>("name");
+    QTest::addColumn<QVariant>("changed");
+    QTest::newRow("double") << QStringLiteral("percentile") << QVariant(99.0);
+    QTest::newRow("int") << QStringLiteral("erode_px") << QVariant(qlonglong{7});
+    QTest::newRow("bool") << QStringLiteral("enabled") << QVariant(false);
+    QTest::newRow("choice") << QStringLiteral("channel") << QVariant(QStringLiteral("blue"));
+    QTest::newRow("string") << QStringLiteral("label") << QVariant(QStringLiteral("b"));
+  }
+  void changedValuesAreMarked() {
+    QFETCH(QString, name);
+    QFETCH(QVariant, changed);
+    ui::ParameterPanel panel;
+    panel.setSchemas({{"threshold", schema()}, {"gradient", schema()}});
+    const std::string parameter = name.toStdString();
+    QVERIFY(!panel.isChanged("threshold", parameter));
+    QVERIFY(!panel.resetButton("threshold")->isEnabled());
+    core::ParameterSet values;
+    values.set(parameter, ui::fromVariant(changed));
+    panel.setValues("threshold", values);
+    QVERIFY(panel.isChanged("threshold", parameter));
+    QVERIFY(!panel.isChanged("gradient", parameter));
+    QVERIFY(panel.resetButton("threshold")->isEnabled());
+    QVERIFY(!panel.resetButton("gradient")->isEnabled());
+    // The editor's label carries the mark.
+    auto* label = panel.findChild<QLabel*>(QStringLiteral("threshold/%1/label").arg(name));
+    QVERIFY(label != nullptr);
+    QVERIFY(label->text().startsWith(QChar(0x25CF)));
+    QVERIFY(label->font().bold());
+    QVERIFY(label->toolTip().contains(QStringLiteral("changed from the default")));
+    // Back at the default: unmarked.
+    const core::ParameterSchema specs = schema();
+    const auto& spec = *std::find_if(specs.begin(), specs.end(), [&](const auto& s) { return s.name == parameter; });
+    core::ParameterSet defaults;
+    defaults.set(parameter, spec.default_value);
+    panel.setValues("threshold", defaults);
+    QVERIFY(!panel.isChanged("threshold", parameter));
+    QVERIFY(!label->font().bold());
+    QCOMPARE(label->text(), name);
+  }
+
+  void anEditIsMarkedAtOnce() {
+    ui::ParameterPanel panel;
+    panel.setSchemas({{"threshold", schema()}});
+    qobject_cast<QSpinBox*>(panel.editor("threshold", "erode_px"))->setValue(9);
+    QVERIFY(panel.isChanged("threshold", "erode_px"));
+    QVERIFY(!panel.isChanged("threshold", "percentile"));
+  }
+
+  // Reset sends the default of each changed parameter of that owner only, and shows it.
+  void resetSendsTheOwnersChangedDefaults() {
+    ui::ParameterPanel panel;
+    panel.setSchemas({{"threshold", schema()}, {"gradient", schema()}});
+    core::ParameterSet values;
+    values.set("percentile", 99.0);
+    values.set("erode_px", std::int64_t{3});  // the default
+    values.set("channel", std::string("green"));
+    panel.setValues("threshold", values);
+    panel.setValues("gradient", values);
+    QSignalSpy edited(&panel, &ui::ParameterPanel::parameterEdited);
+    panel.resetButton("threshold")->click();
+    QCOMPARE(edited.count(), 2);
+    std::map<QString, QVariant> sent;
+    for (const auto& arguments : edited) {
+      QCOMPARE(arguments.at(0).toString(), QStringLiteral("threshold"));
+      sent[arguments.at(1).toString()] = arguments.at(2).value<QVariant>();
+    }
+    QCOMPARE(sent.size(), std::size_t{2});
+    QCOMPARE(sent.at(QStringLiteral("percentile")).toDouble(), 99.9);
+    QCOMPARE(sent.at(QStringLiteral("channel")).toString(), QStringLiteral("luminance"));
+    QVERIFY(!panel.isChanged("threshold", "percentile"));
+    QVERIFY(!panel.resetButton("threshold")->isEnabled());
+    QCOMPARE(qobject_cast<QDoubleSpinBox*>(panel.editor("threshold", "percentile"))->value(), 99.9);
+    QVERIFY(panel.isChanged("gradient", "percentile"));  // the other owner keeps its values
   }
 
   void rebuildingReplacesEditors() {

@@ -10,6 +10,7 @@
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QSpinBox>
 #include <QToolBox>
@@ -41,6 +42,20 @@ QString tooltipFor(const core::ParameterSpec& spec) {
   return tip;
 }
 
+// Equal as the schema means it: numbers by value (an int default against a double reading),
+// everything else exactly.
+bool sameValue(const core::ParameterValue& a, const core::ParameterValue& b) {
+  const auto number = [](const core::ParameterValue& v) -> std::optional<double> {
+    if (const auto* d = std::get_if<double>(&v)) return *d;
+    if (const auto* i = std::get_if<std::int64_t>(&v)) return static_cast<double>(*i);
+    return std::nullopt;
+  };
+  const auto na = number(a);
+  const auto nb = number(b);
+  if (na && nb) return *na == *nb || std::abs(*na - *nb) <= 1e-12 * std::max(std::abs(*na), std::abs(*nb));
+  return a == b;
+}
+
 }  // namespace
 
 ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
@@ -70,6 +85,7 @@ void ParameterPanel::setSchemas(const std::vector<OwnerSchema>& owners) {
     delete page;
   }
   entries_.clear();
+  reset_buttons_.clear();
   owners_.clear();
   status_->clear();
   for (const auto& [owner, schema] : owners) {
@@ -84,10 +100,21 @@ void ParameterPanel::setSchemas(const std::vector<OwnerSchema>& owners) {
     for (const auto& spec : schema) {
       QWidget* editor = makeEditor(owner, spec, page);
       auto* label = new QLabel(QString::fromStdString(spec.name), page);
+      label->setObjectName(QStringLiteral("%1/%2/label").arg(QString::fromStdString(owner), QString::fromStdString(spec.name)));
       label->setToolTip(tooltipFor(spec));
       form->addRow(label, editor);
-      entries_[{owner, spec.name}] = Entry{editor, spec};
+      entries_[{owner, spec.name}] = Entry{editor, label, spec, false};
       showValue(editor, spec, spec.default_value);
+    }
+    if (!schema.empty()) {
+      auto* reset = new QPushButton(tr("Reset to defaults"), page);
+      reset->setObjectName(QString::fromStdString(owner) + QStringLiteral("/reset"));
+      reset->setToolTip(tr("Sends the default of every parameter of %1 that differs from it")
+                            .arg(QString::fromStdString(owner)));
+      reset->setEnabled(false);
+      connect(reset, &QPushButton::clicked, this, [this, owner] { resetToDefaults(owner); });
+      form->addRow(reset);
+      reset_buttons_[owner] = reset;
     }
     scroll->setWidget(page);
     pages_->addItem(scroll, QStringLiteral("%1 (%2)").arg(QString::fromStdString(owner)).arg(schema.size()));
@@ -97,8 +124,9 @@ void ParameterPanel::setSchemas(const std::vector<OwnerSchema>& owners) {
 QWidget* ParameterPanel::makeEditor(const std::string& owner, const core::ParameterSpec& spec, QWidget* parent) {
   const QString owner_text = QString::fromStdString(owner);
   const QString name_text = QString::fromStdString(spec.name);
-  const auto emitValue = [this, owner_text, name_text](const QVariant& value) {
+  const auto emitValue = [this, owner, name = spec.name, owner_text, name_text](const QVariant& value) {
     status_->clear();
+    if (entries_.count({owner, name}) > 0) markChanged(owner, name, fromVariant(value));
     Q_EMIT parameterEdited(owner_text, name_text, value);
   };
   QWidget* editor = nullptr;
@@ -178,9 +206,54 @@ void ParameterPanel::setValues(const std::string& owner, const core::ParameterSe
   for (const auto& [name, value] : values.values()) {
     const auto found = entries_.find({owner, name});
     if (found == entries_.end()) continue;
+    markChanged(owner, name, value);
     QWidget* editor = found->second.editor;
     if (editor->hasFocus()) continue;  // the operator is typing here
     showValue(editor, found->second.spec, value);
+  }
+}
+
+void ParameterPanel::markChanged(const std::string& owner, const std::string& name, const core::ParameterValue& value) {
+  Entry& entry = entries_.at({owner, name});
+  const bool changed = !sameValue(value, entry.spec.default_value);
+  if (changed != entry.changed) {
+    entry.changed = changed;
+    QFont font = entry.label->font();
+    font.setBold(changed);
+    entry.label->setFont(font);
+    const QString text = QString::fromStdString(name);
+    entry.label->setText(changed ? QStringLiteral("\u25CF ") + text : text);
+    const QString tip = tooltipFor(entry.spec);
+    entry.label->setToolTip(changed ? tr("changed from the default %1\n").arg(QString::fromStdString(
+                                          core::toString(entry.spec.default_value))) + tip
+                                    : tip);
+  }
+  if (const auto button = reset_buttons_.find(owner); button != reset_buttons_.end()) {
+    bool any = false;
+    for (const auto& [key, e] : entries_)
+      if (key.first == owner && e.changed) any = true;
+    button->second->setEnabled(any);
+  }
+}
+
+bool ParameterPanel::isChanged(const std::string& owner, const std::string& name) const {
+  const auto found = entries_.find({owner, name});
+  return found != entries_.end() && found->second.changed;
+}
+
+QPushButton* ParameterPanel::resetButton(const std::string& owner) const {
+  const auto found = reset_buttons_.find(owner);
+  return found == reset_buttons_.end() ? nullptr : found->second;
+}
+
+void ParameterPanel::resetToDefaults(const std::string& owner) {
+  status_->clear();
+  const QString owner_text = QString::fromStdString(owner);
+  for (auto& [key, entry] : entries_) {
+    if (key.first != owner || !entry.changed) continue;
+    showValue(entry.editor, entry.spec, entry.spec.default_value);
+    markChanged(key.first, key.second, entry.spec.default_value);
+    Q_EMIT parameterEdited(owner_text, QString::fromStdString(key.second), toVariant(entry.spec.default_value));
   }
 }
 
