@@ -6,6 +6,7 @@
 # panels/ (tracker, exposure, parameters, pose plots). Public headers are in include/, those
 # used only inside the library beside their sources.
 add_library(docksight_ui SHARED
+  src/panels/event_log_panel.cpp
   src/panels/exposure_panel.cpp
   src/panels/log_scale.cpp
   src/panels/parameter_panel.cpp
@@ -23,6 +24,7 @@ add_library(docksight_ui SHARED
   src/session/result_dispatcher.cpp
   src/session/result_summary.cpp
   src/shell/console_options.cpp
+  src/shell/console_settings.cpp
   src/shell/health_bar.cpp
   src/shell/main_window.cpp
   src/shell/surface_format.cpp
@@ -33,6 +35,7 @@ add_library(docksight_ui SHARED
   src/video/overlay_painter.hpp
   src/video/video_panel.cpp
   src/video/video_view.cpp
+  include/docksight/ui/panels/event_log_panel.hpp
   include/docksight/ui/panels/exposure_panel.hpp
   include/docksight/ui/panels/parameter_panel.hpp
   include/docksight/ui/panels/pose_plot_panel.hpp
@@ -44,6 +47,7 @@ add_library(docksight_ui SHARED
   include/docksight/ui/session/event_log.hpp
   include/docksight/ui/session/pipeline_session.hpp
   include/docksight/ui/session/result_dispatcher.hpp
+  include/docksight/ui/shell/console_settings.hpp
   include/docksight/ui/shell/health_bar.hpp
   include/docksight/ui/shell/main_window.hpp
   include/docksight/ui/video/video_panel.hpp

@@ -3,6 +3,8 @@
 // scenario in real time) and shows the window.
 // Unattended runs: --quit-after-s N quits after N seconds, --screenshot FILE saves the whole
 // window first, --summary prints a line of tracker state and pose every second.
+// The window's layout, view presets, last source and last configuration are remembered
+// (QSettings DockSight/docksight); the command line wins over them, --reset-layout forgets them.
 #include <cstdio>
 #include <memory>
 
@@ -15,6 +17,7 @@
 #include "docksight/ui/session/result_dispatcher.hpp"
 #include "docksight/ui/session/result_summary.hpp"
 #include "docksight/ui/shell/console_options.hpp"
+#include "docksight/ui/shell/console_settings.hpp"
 #include "docksight/ui/shell/main_window.hpp"
 #include "docksight/ui/shell/surface_format.hpp"
 #include "docksight/ui/shell/window_capture.hpp"
@@ -39,6 +42,7 @@ bool saveScreenshot(QWidget* window, const std::string& path) {
 int main(int argc, char** argv) {
   docksight::ui::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("DockSight"));
   QApplication::setApplicationName(QStringLiteral("docksight"));
   QApplication::setApplicationVersion(QStringLiteral(DOCKSIGHT_VERSION));
 
@@ -50,13 +54,16 @@ int main(int argc, char** argv) {
   parser.process(app);
   // The plugins first: which source takes --input or --scenario is in their metadata.
   const auto registry = docksight::ui::makeDefaultRegistry();
-  auto options = docksight::ui::consoleOptionsFrom(parser, *registry);
+  const auto settings = docksight::ui::consoleSettingsFrom(parser);
+  auto options = docksight::ui::consoleOptionsFrom(parser, *registry, settings->rememberedSession());
   if (!options) {
     std::fprintf(stderr, "docksight: %s\n", options.error().c_str());
     return 2;
   }
+  if (options->reset_layout) settings->reset();
+  for (const auto& warning : options->warnings) std::fprintf(stderr, "docksight: %s\n", warning.c_str());
 
-  docksight::ui::MainWindow window(registry);
+  docksight::ui::MainWindow window(registry, settings);
   window.show();
   if (auto started = window.runConfiguration(options->configuration); !started) {
     std::fprintf(stderr, "docksight: %s\n", started.message().c_str());

@@ -186,10 +186,12 @@ Result<std::string> sourceForInput(const PluginRegistry& registry, const std::st
 }
 
 Result<Configuration> configurationFrom(const QCommandLineParser& parser, const PluginRegistry& registry,
-                                        const std::vector<std::string>& extra_defaults) {
+                                        const std::vector<std::string>& extra_defaults,
+                                        const std::optional<std::string>& file_when_none) {
   auto overrides = pipelineOverridesFrom(parser);
   if (!overrides) return overrides.status();
   overrides->extra_defaults = extra_defaults;
+  if (!overrides->config_path && file_when_none) overrides->config_path = file_when_none;
   std::string input_source;
   if (parser.isSet("input")) {
     auto source = sourceForInput(registry, parser.value("input").toStdString(), overrides->source);

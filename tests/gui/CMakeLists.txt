@@ -2,10 +2,17 @@
 # view, the screenshot) need a display and run through run_with_display.sh, which starts a
 # virtual X server (xvfb-run) when DISPLAY is unset.
 foreach(test frame_image ignore_mask log_scale video_view tracker_panel exposure_panel parameter_panel
-        health_bar pose_plot_panel console_options main_window event_log alarm_conditions)
+        health_bar pose_plot_panel console_options main_window event_log alarm_conditions configuration_menu
+        window_persistence operator_cues)
   docksight_add_qtest(tst_${test} SOURCES tst_${test}.cpp LIBRARIES docksight::ui LABELS gui)
 endforeach()
 add_dependencies(tst_main_window docksight_detector_threshold docksight_detector_gradient)
+# A live session of the console's default pipeline (the simulator) saves and loads configurations.
+add_dependencies(tst_configuration_menu docksight_source_simulator docksight_detector_threshold
+                 docksight_detector_gradient docksight_identifier_geometry docksight_solver_watt_lsq)
+add_dependencies(tst_window_persistence docksight_source_simulator docksight_detector_threshold
+                 docksight_detector_gradient)
+add_dependencies(tst_operator_cues docksight_detector_threshold docksight_detector_gradient)
 # The parameter panel builds an editor for a parameter the fixture plugin declares only in its metadata.
 target_compile_definitions(tst_parameter_panel PRIVATE DOCKSIGHT_FIXTURE_PLUGIN_DIR="${DOCKSIGHT_FIXTURE_PLUGIN_DIR}")
 add_dependencies(tst_parameter_panel docksight_fixture_plugins)
@@ -42,7 +49,8 @@ docksight_add_gl_test(tst_console_screenshot SOURCES tst_console_screenshot.cpp
 # suppress by name. Leak checking is off for them alone; ASan's memory errors and UBSan still
 # apply, and every other test keeps leak checking.
 if(DOCKSIGHT_SANITIZE)
-  foreach(test tst_main_window tst_scene_view tst_console_screenshot)
+  foreach(test tst_main_window tst_configuration_menu tst_window_persistence tst_operator_cues tst_scene_view
+               tst_console_screenshot)
     set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT
       "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:detect_odr_violation=0")
   endforeach()

@@ -100,7 +100,9 @@ class TestConsoleScreenshot : public QObject {
     console.setProcessChannelMode(QProcess::SeparateChannels);
     console.start(QStringLiteral(DOCKSIGHT_CONSOLE_EXECUTABLE),
                   {QStringLiteral("--source"), QStringLiteral("simulator"), QStringLiteral("--quit-after-s"),
-                   QStringLiteral("6"), QStringLiteral("--screenshot"), png, QStringLiteral("--summary")});
+                   QStringLiteral("6"), QStringLiteral("--screenshot"), png, QStringLiteral("--summary"),
+                   // Not the user's remembered layout and session: this run must not depend on them.
+                   QStringLiteral("--settings"), directory.filePath(QStringLiteral("docksight.ini"))});
     QVERIFY(console.waitForStarted(10000));
     QVERIFY(console.waitForFinished(120000));
     const QString out = QString::fromLocal8Bit(console.readAllStandardOutput());

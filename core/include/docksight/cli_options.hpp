@@ -24,9 +24,11 @@ void addPipelineOptions(QCommandLineParser& parser);
 // After parser.process()/parse(): the overrides given, or why they are malformed.
 Result<PipelineOverrides> pipelineOverridesFrom(const QCommandLineParser& parser);
 // The configuration the options describe: the defaults (default.json, then `extra_defaults`),
-// the file, the role overrides, then the source shortcuts.
+// the file, the role overrides, then the source shortcuts. `file_when_none` is the file used
+// when --config is not given (the console's last configuration).
 Result<Configuration> configurationFrom(const QCommandLineParser& parser, const PluginRegistry& registry,
-                                        const std::vector<std::string>& extra_defaults = {});
+                                        const std::vector<std::string>& extra_defaults = {},
+                                        const std::optional<std::string>& file_when_none = std::nullopt);
 
 // One "owner.name=value" assignment (the --set option of the console and docksight-cli) into
 // the configuration's parameters: true/false become booleans, whole numbers integers, other

@@ -2,7 +2,9 @@
 
 #include <QGridLayout>
 #include <QLabel>
+#include <QHBoxLayout>
 #include <QListWidget>
+#include <QPushButton>
 #include <QVBoxLayout>
 
 #include "docksight/units.hpp"
@@ -20,6 +22,28 @@ TrackerPanel::TrackerPanel(QWidget* parent) : QWidget(parent) {
   setObjectName(QStringLiteral("trackerPanel"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(6, 6, 6, 6);
+  banner_ = new QWidget(this);
+  banner_->setObjectName(QStringLiteral("trackerAlarm"));
+  banner_->setAutoFillBackground(true);
+  QPalette banner_palette = banner_->palette();
+  banner_palette.setColor(QPalette::Window, QColor(200, 30, 30));
+  banner_palette.setColor(QPalette::WindowText, Qt::white);
+  banner_->setPalette(banner_palette);
+  auto* banner_layout = new QHBoxLayout(banner_);
+  banner_layout->setContentsMargins(8, 4, 4, 4);
+  banner_text_ = new QLabel(banner_);
+  banner_text_->setObjectName(QStringLiteral("trackerAlarmText"));
+  banner_text_->setWordWrap(true);
+  QFont banner_font = banner_text_->font();
+  banner_font.setBold(true);
+  banner_text_->setFont(banner_font);
+  acknowledge_ = new QPushButton(tr("Acknowledge"), banner_);
+  acknowledge_->setObjectName(QStringLiteral("trackerAlarmAcknowledge"));
+  connect(acknowledge_, &QPushButton::clicked, this, &TrackerPanel::alarmsAcknowledged);
+  banner_layout->addWidget(banner_text_, 1);
+  banner_layout->addWidget(acknowledge_);
+  banner_->hide();
+  layout->addWidget(banner_);
   state_ = new QLabel(tr("—"), this);
   state_->setObjectName(QStringLiteral("trackerState"));
   state_->setAlignment(Qt::AlignCenter);
@@ -84,6 +108,21 @@ void TrackerPanel::clearHistory() {
   timeline_->clear();
   last_state_.reset();
 }
+
+void TrackerPanel::showAlarms(const std::vector<Alarm>& alarms) {
+  QStringList lines;
+  for (const auto& alarm : alarms) {
+    QString line = QString::fromStdString(toString(alarm.kind));
+    if (!alarm.reason.empty()) line += QStringLiteral(": ") + QString::fromStdString(alarm.reason);
+    lines << line.toHtmlEscaped();
+  }
+  banner_text_->setText(lines.join(QStringLiteral("<br>")));
+  banner_->setVisible(!alarms.empty());
+}
+
+bool TrackerPanel::alarmShown() const { return !banner_->isHidden(); }
+
+QString TrackerPanel::alarmText() const { return banner_->isHidden() ? QString() : banner_text_->text(); }
 
 QString TrackerPanel::valueText(const QString& key) const {
   if (key == QLatin1String("state")) return state_->text();

@@ -487,6 +487,8 @@ void SceneView::setPreset(ScenePreset preset) {
   requestRender();
 }
 
+ScenePreset SceneView::preset() const { return scene_->preset; }
+
 void SceneView::clearTrails() {
   scene_->trail.points.clear();
   scene_->truth_trail.points.clear();

@@ -9,6 +9,15 @@ HealthBar::HealthBar(QWidget* parent) : QWidget(parent) {
   setObjectName(QStringLiteral("healthBar"));
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(4, 0, 4, 0);
+  alarm_ = new QLabel(this);
+  alarm_->setObjectName(QStringLiteral("healthAlarm"));
+  QFont alarm_font = alarm_->font();
+  alarm_font.setBold(true);
+  alarm_->setFont(alarm_font);
+  alarm_->hide();
+  layout->addWidget(alarm_);
+  flash_timer_.setInterval(500);
+  connect(&flash_timer_, &QTimer::timeout, this, &HealthBar::flash);
   rates_ = new QLabel(tr("pipeline not running"), this);
   rates_->setObjectName(QStringLiteral("healthRates"));
   stages_ = new QLabel(this);
@@ -40,6 +49,28 @@ void HealthBar::showCounters(const core::RunnerCounters& counters, double view_f
   for (const auto& [stage, duration_us] : counters.stage_us)
     stages << QStringLiteral("%1 %2 ms").arg(QString::fromStdString(stage)).arg(duration_us / 1000.0, 0, 'f', 2);
   stages_->setText(stages.join(QStringLiteral("  ")));
+}
+
+void HealthBar::showAlarm(const QString& message) {
+  alarm_->setText(message);
+  alarm_->setVisible(!message.isEmpty());
+  if (message.isEmpty()) {
+    flash_timer_.stop();
+    return;
+  }
+  if (!flash_timer_.isActive()) {
+    flash_on_ = false;
+    flash();
+    flash_timer_.start();
+  }
+}
+
+QString HealthBar::alarmText() const { return alarm_->isHidden() ? QString() : alarm_->text(); }
+
+void HealthBar::flash() {
+  flash_on_ = !flash_on_;
+  alarm_->setStyleSheet(flash_on_ ? QStringLiteral("background: #c81e1e; color: white; padding: 0 6px")
+                                  : QStringLiteral("background: white; color: #c81e1e; padding: 0 6px"));
 }
 
 QString HealthBar::text() const { return rates_->text() + QLatin1Char(' ') + stages_->text(); }

@@ -12,16 +12,21 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QJsonArray>
+#include <QJsonDocument>
 #include <QStatusBar>
 
+#include "docksight/ui/panels/event_log_panel.hpp"
 #include "docksight/ui/panels/exposure_panel.hpp"
 #include "docksight/ui/panels/parameter_panel.hpp"
 #include "docksight/ui/panels/parameter_variant.hpp"
 #include "docksight/ui/panels/pose_plot_panel.hpp"
 #include "docksight/ui/panels/tracker_panel.hpp"
 #include "docksight/ui/scene/scene_panel.hpp"
+#include "docksight/ui/session/event_log.hpp"
 #include "docksight/ui/session/result_dispatcher.hpp"
 #include "docksight/ui/shell/console_options.hpp"
+#include "docksight/ui/shell/console_settings.hpp"
 #include "docksight/ui/shell/health_bar.hpp"
 #include "docksight/ui/shell/window_capture.hpp"
 #include "docksight/ui/video/video_panel.hpp"
@@ -35,10 +40,25 @@ QString pluginLabel(const core::PluginInfo& info) {
   return QStringLiteral("%1  —  %2").arg(QString::fromStdString(info.id), QString::fromStdString(info.description));
 }
 
+QJsonValue jsonValue(const core::ParameterValue& value) {
+  return std::visit(
+      [](const auto& v) -> QJsonValue {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, std::string>) return QString::fromStdString(v);
+        else if constexpr (std::is_same_v<T, std::int64_t>) return static_cast<qint64>(v);
+        else return v;
+      },
+      value);
+}
+
 }  // namespace
 
 MainWindow::MainWindow(std::shared_ptr<core::PluginRegistry> registry, QWidget* parent)
-    : QMainWindow(parent), registry_(std::move(registry)) {
+    : MainWindow(std::move(registry), nullptr, parent) {}
+
+MainWindow::MainWindow(std::shared_ptr<core::PluginRegistry> registry, std::shared_ptr<ConsoleSettings> settings,
+                       QWidget* parent)
+    : QMainWindow(parent), registry_(std::move(registry)), settings_(std::move(settings)) {
   setObjectName(QStringLiteral("mainWindow"));
   setWindowTitle(tr("DockSight"));
   resize(1600, 1000);
@@ -57,16 +77,21 @@ MainWindow::MainWindow(std::shared_ptr<core::PluginRegistry> registry, QWidget* 
   exposure_ = new ExposurePanel(this);
   parameters_ = new ParameterPanel(this);
   plots_ = new PosePlotPanel(this);
+  event_log_ = new EventLog(this);
+  event_log_panel_ = new EventLogPanel(this);
+  event_log_panel_->setLog(event_log_);
   QDockWidget* video_dock = addPanel(video_, tr("Video"), Qt::LeftDockWidgetArea);
   QDockWidget* scene_dock = addPanel(scene_, tr("3-D view"), Qt::RightDockWidgetArea);
   QDockWidget* tracker_dock = addPanel(tracker_, tr("Tracker"), Qt::RightDockWidgetArea);
   QDockWidget* exposure_dock = addPanel(exposure_, tr("Exposure"), Qt::RightDockWidgetArea);
   QDockWidget* parameter_dock = addPanel(parameters_, tr("Parameters"), Qt::RightDockWidgetArea);
   QDockWidget* plot_dock = addPanel(plots_, tr("Pose plots"), Qt::LeftDockWidgetArea);
+  QDockWidget* event_log_dock = addPanel(event_log_panel_, tr("Event log"), Qt::RightDockWidgetArea);
   splitDockWidget(video_dock, plot_dock, Qt::Vertical);
   splitDockWidget(scene_dock, tracker_dock, Qt::Vertical);
   splitDockWidget(tracker_dock, exposure_dock, Qt::Horizontal);
   tabifyDockWidget(exposure_dock, parameter_dock);
+  tabifyDockWidget(parameter_dock, event_log_dock);
   exposure_dock->raise();
   resizeDocks({video_dock, scene_dock}, {900, 700}, Qt::Horizontal);
   resizeDocks({video_dock, plot_dock}, {680, 240}, Qt::Vertical);
@@ -93,16 +118,21 @@ MainWindow::MainWindow(std::shared_ptr<core::PluginRegistry> registry, QWidget* 
   });
   connect(parameters_, &ParameterPanel::parameterEdited, this,
           [this](const QString& owner, const QString& name, const QVariant& value) {
-            if (session_) session_->runner().setParameter(owner.toStdString(), name.toStdString(), fromVariant(value));
+            if (!session_) return;
+            live_edits_.emplace(owner.toStdString(), name.toStdString());
+            session_->runner().setParameter(owner.toStdString(), name.toStdString(), fromVariant(value));
           });
+  connect(tracker_, &TrackerPanel::alarmsAcknowledged, this, &MainWindow::acknowledgeAlarms);
 
   buildMenus();
   slow_timer_.setInterval(500);
   connect(&slow_timer_, &QTimer::timeout, this, &MainWindow::refreshSlow);
   slow_timer_.start();
+  restoreSettings();
 }
 
 MainWindow::~MainWindow() {
+  saveSettings();
   stopSession();
   session_.reset();
 }
@@ -129,6 +159,7 @@ void MainWindow::buildMenus() {
       first_open = false;
     }
   }
+  buildConfigurationMenu(file);
   file->addAction(tr("Save screenshot..."), QKeySequence(tr("Ctrl+S")), this, &MainWindow::saveScreenshot);
   file->addSeparator();
   file->addAction(tr("Quit"), QKeySequence::Quit, this, &QWidget::close);
@@ -252,6 +283,9 @@ core::Status MainWindow::runSession(std::unique_ptr<PipelineSession> session) {
     return started;
   }
   const auto& c = session_->configuration();
+  rememberSession();
+  event_log_->add(EventSeverity::Info, EventOrigin::Pipeline,
+                  "session started: source " + c.source + (c.solver.empty() ? std::string() : ", solver " + c.solver));
   showMessage(tr("running: source %1, solver %2").arg(QString::fromStdString(c.source), QString::fromStdString(c.solver)),
               false);
   Q_EMIT sessionStarted();
@@ -276,6 +310,7 @@ void MainWindow::wireSession() {
                                          [this](const QString& reason) {
                                            tracker_->showWarning(tr("source: %1").arg(reason));
                                          }));
+  wireEventLog(runner);
   session_connections_.push_back(connect(&runner, &core::PipelineRunner::sourceFinished, this,
                                          [this](const QString& reason) {
                                            showMessage(tr("source finished: %1").arg(reason), false);
@@ -286,6 +321,9 @@ void MainWindow::wireSession() {
   scene_->setModels(runner.camera(), runner.uuv());
   tracker_->setModel(runner.uuv());
   tracker_->clearHistory();
+  live_edits_.clear();
+  alarms_.clear();
+  showAlarms();
   plots_->clear();
   exposure_->setCapabilities(runner.sourceCapabilities());
   exposure_->setManual(runner.exposureMode() == core::ExposureMode::Manual);
@@ -323,12 +361,16 @@ void MainWindow::onResult(const std::shared_ptr<const core::FrameResult>& result
   tracker_->showResult(*result);
   exposure_->showResult(*result);
   plots_->showResult(*result);
+  event_log_->addResult(*result);
+  updateAlarmsFromResult(*result);
 }
 
 void MainWindow::refreshSlow() {
   if (!session_) return;
   const core::PipelineRunner& runner = session_->runner();
-  health_->showCounters(runner.counters(), dispatcher_->dispatchRate());
+  const core::RunnerCounters counters = runner.counters();
+  health_->showCounters(counters, dispatcher_->dispatchRate());
+  updateAlarmsFromCounters(counters);
   for (const auto& owner : parameters_->owners()) {
     core::ParameterSet values = runner.valuesOf(owner);
     if (values.empty()) {
@@ -425,8 +467,174 @@ void MainWindow::showMessage(const QString& message, bool error) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  saveSettings();
   stopSession();
   event->accept();
+}
+
+// --- configuration -------------------------------------------------------------------------
+
+void MainWindow::buildConfigurationMenu(QMenu* file) {
+  QAction* load = file->addAction(tr("Load configuration..."), this, &MainWindow::chooseConfigurationToLoad);
+  load->setObjectName(QStringLiteral("loadConfigurationAction"));
+  QAction* save = file->addAction(tr("Save configuration..."), this, &MainWindow::chooseConfigurationToSave);
+  save->setObjectName(QStringLiteral("saveConfigurationAction"));
+  file->addSeparator();
+}
+
+core::Configuration MainWindow::activeConfiguration() const {
+  core::Configuration configuration = currentConfiguration();
+  if (!session_) return configuration;
+  const core::PipelineRunner& runner = session_->runner();
+  for (const auto& [owner, name] : live_edits_) {
+    const core::ParameterSet values = runner.valuesOf(owner);
+    const auto found = values.values().find(name);
+    if (found == values.values().end()) continue;  // not applied yet, or refused
+    configuration.parameters[owner].insert(QString::fromStdString(name), jsonValue(found->second));
+  }
+  return configuration;
+}
+
+core::Status MainWindow::loadConfigurationFile(const std::string& path) {
+  // The CLI's path for --config: the shipped defaults (the console's over them), then the file.
+  core::PipelineOverrides overrides;
+  overrides.config_path = path;
+  overrides.extra_defaults = {consoleDefaultsPath()};
+  auto configuration = core::resolveConfiguration(overrides);
+  core::Status status = configuration ? core::Status::ok() : configuration.status();
+  if (status && registry_) status = core::validateAgainst(configuration.value(), *registry_);
+  // The operator is told which file, whichever check refused it.
+  if (!status && status.message().find(path) == std::string::npos) status = core::Status::error(path + ": " + status.message());
+  if (!status) {
+    showMessage(tr("configuration not loaded: %1").arg(QString::fromStdString(status.message())), true);
+    return status;
+  }
+  if (auto started = runConfiguration(configuration.value()); !started) return started;
+  if (settings_) settings_->setLastConfigurationPath(path);
+  event_log_->add(EventSeverity::Info, EventOrigin::Command, "configuration loaded from " + path);
+  showMessage(tr("configuration loaded from %1").arg(QString::fromStdString(path)), false);
+  return core::Status::ok();
+}
+
+core::Status MainWindow::saveConfigurationFile(const std::string& path) {
+  const core::Status saved = core::saveConfiguration(path, activeConfiguration());
+  if (!saved) {
+    showMessage(tr("configuration not saved: %1").arg(QString::fromStdString(saved.message())), true);
+    return saved;
+  }
+  if (settings_) settings_->setLastConfigurationPath(path);
+  showMessage(tr("configuration saved to %1").arg(QString::fromStdString(path)), false);
+  return saved;
+}
+
+void MainWindow::chooseConfigurationToLoad() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Load configuration"), QString(),
+                                                    tr("DockSight configurations (*.json);;All files (*)"));
+  if (path.isEmpty()) return;
+  if (auto loaded = loadConfigurationFile(path.toStdString()); !loaded)
+    QMessageBox::warning(this, tr("Configuration not loaded"),
+                         tr("%1\n\nThe running session is unchanged.").arg(QString::fromStdString(loaded.message())));
+}
+
+void MainWindow::chooseConfigurationToSave() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save configuration"), QStringLiteral("docksight.json"),
+                                                    tr("DockSight configurations (*.json)"));
+  if (path.isEmpty()) return;
+  if (auto saved = saveConfigurationFile(path.toStdString()); !saved)
+    QMessageBox::warning(this, tr("Configuration not saved"), QString::fromStdString(saved.message()));
+}
+
+// --- persistence ---------------------------------------------------------------------------
+
+void MainWindow::restoreSettings() {
+  if (!settings_) return;
+  const QByteArray geometry = settings_->windowGeometry();
+  if (!geometry.isEmpty()) restoreGeometry(geometry);
+  const QByteArray state = settings_->windowState();
+  if (!state.isEmpty()) restoreState(state, ConsoleSettings::kLayoutVersion);
+  const ViewPresets presets = settings_->viewPresets();
+  if (presets.scene_preset && *presets.scene_preset >= static_cast<int>(ScenePreset::Oblique) &&
+      *presets.scene_preset <= static_cast<int>(ScenePreset::Fit))
+    scene_->view()->setPreset(static_cast<ScenePreset>(*presets.scene_preset));
+  VideoView* view = video_->view();
+  if (presets.video_fitting) view->fitToWindow();
+  else view->setZoom(presets.video_zoom, QPointF(view->width() / 2.0, view->height() / 2.0));
+}
+
+void MainWindow::saveSettings() {
+  if (!settings_) return;
+  settings_->setWindowLayout(saveGeometry(), saveState(ConsoleSettings::kLayoutVersion));
+  ViewPresets presets;
+  presets.scene_preset = static_cast<int>(scene_->view()->preset());
+  presets.video_fitting = video_->view()->isFitting();
+  presets.video_zoom = video_->view()->zoom();
+  settings_->setViewPresets(presets);
+  settings_->sync();
+}
+
+void MainWindow::rememberSession() {
+  if (!settings_ || !session_) return;
+  const core::Configuration& c = session_->configuration();
+  const auto found = c.parameters.find(c.source);
+  settings_->setLastSource(c.source, found == c.parameters.end() ? QJsonObject{} : found->second);
+  settings_->sync();
+}
+
+// --- operator cues -------------------------------------------------------------------------
+
+void MainWindow::wireEventLog(core::PipelineRunner& runner) {
+  session_connections_.push_back(connect(&runner, &core::PipelineRunner::sourceFailed, this, [this](const QString& reason) {
+    event_log_->addSourceFailure(reason.toStdString());
+  }));
+  session_connections_.push_back(connect(&runner, &core::PipelineRunner::commandFailed, this, [this](const QString& m) {
+    event_log_->addCommandFailure(m.toStdString());
+  }));
+}
+
+void MainWindow::reportRecorderOverflow(std::uint64_t dropped_frames) {
+  event_log_->addRecorderOverflow(dropped_frames);
+  alarms_.raise(AlarmKind::RecorderOverflow, std::to_string(dropped_frames) + " frames not written");
+  showAlarms();
+}
+
+void MainWindow::acknowledgeAlarms() {
+  if (alarms_.acknowledge()) event_log_->add(EventSeverity::Info, EventOrigin::Command, "alarms acknowledged");
+  showAlarms();
+}
+
+void MainWindow::updateAlarmsFromResult(const core::FrameResult& result) {
+  bool changed = false;
+  std::string lost_reason;
+  for (const auto& text : result.events) {
+    const EventClass kind = classifyPipelineEvent(text);
+    if (kind.origin == EventOrigin::Tracker && kind.severity == EventSeverity::Alarm) lost_reason = text;
+    if (kind.origin == EventOrigin::Source && kind.severity == EventSeverity::Alarm)
+      changed = alarms_.set(AlarmKind::SourceDisconnected, true, text) || changed;
+  }
+  if (!result.single_frame)
+    changed = alarms_.set(AlarmKind::Lost, result.state == core::TrackerState::Lost, lost_reason) || changed;
+  const auto ambiguous = std::count_if(result.identities.begin(), result.identities.end(),
+                                       [](const core::LedIdentity& id) { return id.ambiguous; });
+  changed = alarms_.set(AlarmKind::IdentificationAmbiguous, ambiguous > 0,
+                        ambiguous > 0 ? std::to_string(ambiguous) + " of " + std::to_string(result.identities.size()) +
+                                            " identities fit another assignment about as well"
+                                      : std::string()) ||
+            changed;
+  if (changed) showAlarms();
+}
+
+void MainWindow::updateAlarmsFromCounters(const core::RunnerCounters& counters) {
+  const bool disconnected = !counters.source.connected;
+  const std::string reason = counters.source.last_error.empty() ? "the camera does not answer" : counters.source.last_error;
+  if (alarms_.set(AlarmKind::SourceDisconnected, disconnected, disconnected ? reason : std::string())) showAlarms();
+}
+
+void MainWindow::showAlarms() {
+  const std::vector<Alarm> shown = alarms_.shown();
+  tracker_->showAlarms(shown);
+  QStringList parts;
+  for (const auto& alarm : shown) parts << QString::fromStdString(toString(alarm.kind));
+  health_->showAlarm(parts.join(QStringLiteral(" · ")));
 }
 
 }  // namespace docksight::ui

@@ -29,6 +29,8 @@ class SceneView final : public VtkRenderWidget {
   void setModels(const core::CameraModel& camera, const core::UuvModel& uuv);
   void showResult(const core::FrameResult& result);
   void setPreset(ScenePreset preset);
+  // The preset last chosen (the console remembers it).
+  ScenePreset preset() const;
   void clearTrails();
 
   // What the scene shows, for tests and the status line.

@@ -3,9 +3,18 @@
 // current pipeline session: results flow runner -> ResultDispatcher -> panels; operator
 // actions flow panels -> the runner's queued live controls. Closing the window stops the
 // pipeline (PipelineRunner::stop) before anything is destroyed.
+//
+// Configuration: File > Load configuration... / Save configuration... (the CLI's --config
+// format; activeConfiguration() is the running session's, live edits included). Persistence:
+// with ConsoleSettings the layout and view presets are restored at construction and saved on
+// close, and each session's source is remembered. Operator cues: every session's events go to
+// the EventLog (the Event log dock); Lost, camera disconnected, recorder overflow and
+// identification ambiguous raise an alarm in the tracker panel and the status bar.
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
+#include <utility>
 
 #include <QMainWindow>
 #include <QTimer>
@@ -13,6 +22,7 @@
 #include "docksight/config.hpp"
 #include "docksight/plugin_registry.hpp"
 #include "docksight/status.hpp"
+#include "docksight/ui/session/alarm_conditions.hpp"
 #include "docksight/ui/session/pipeline_session.hpp"
 #include "docksight/ui/video/overlay_style.hpp"
 
@@ -24,6 +34,9 @@ class QMenu;
 
 namespace docksight::ui {
 
+class ConsoleSettings;
+class EventLog;
+class EventLogPanel;
 class ExposurePanel;
 class HealthBar;
 class ParameterPanel;
@@ -39,6 +52,10 @@ class MainWindow final : public QMainWindow {
  public:
   // `registry` lists the plugins the menus offer; it may be null (tests with fakes).
   explicit MainWindow(std::shared_ptr<core::PluginRegistry> registry, QWidget* parent = nullptr);
+  // With `settings` (may be null: nothing remembered): the saved layout and view presets are
+  // restored now, and saved again on close and destruction.
+  MainWindow(std::shared_ptr<core::PluginRegistry> registry, std::shared_ptr<ConsoleSettings> settings,
+             QWidget* parent = nullptr);
   ~MainWindow() override;
 
   // Builds a session from the configuration and runs it, replacing the current one. On failure
@@ -58,6 +75,31 @@ class MainWindow final : public QMainWindow {
   PosePlotPanel* posePlotPanel() const { return plots_; }
   HealthBar* healthBar() const { return health_; }
   ResultDispatcher* dispatcher() const { return dispatcher_; }
+  EventLogPanel* eventLogPanel() const { return event_log_panel_; }
+
+  // --- configuration (File menu) ---
+  // The running session's configuration with the live parameter edits in force (the runner's
+  // values of each edited parameter); the console's defaults when nothing runs. What a
+  // recording saves as its configuration.
+  core::Configuration activeConfiguration() const;
+  // Loads the file as the CLI's --config does (the console's defaults below it), checks it
+  // against the registry and runs it. On failure nothing changes and the reason is returned
+  // (and shown in the status bar).
+  core::Status loadConfigurationFile(const std::string& path);
+  // Writes activeConfiguration() in the --config format.
+  core::Status saveConfigurationFile(const std::string& path);
+
+  // --- operator cues ---
+  // The session's event log (kept across sessions; the recorder adds to it and saves it).
+  EventLog* eventLog() const { return event_log_; }
+  // The recorder's queue overflowed: an alarm and an event-log entry.
+  void reportRecorderOverflow(std::uint64_t dropped_frames);
+  const AlarmConditions& alarms() const { return alarms_; }
+  void acknowledgeAlarms();
+
+  // --- persistence ---
+  // Writes the layout and view presets to the settings (also done on close).
+  void saveSettings();
 
  Q_SIGNALS:
   // A session started (after the panels were wired to it).
@@ -87,6 +129,16 @@ class MainWindow final : public QMainWindow {
   DetectorStyles detectorStyles(const std::vector<std::string>& detector_ids) const;
   void saveScreenshot();
   void showMessage(const QString& message, bool error);
+  // Configuration, persistence and cues, kept apart from the wiring above.
+  void buildConfigurationMenu(QMenu* file);
+  void chooseConfigurationToLoad();
+  void chooseConfigurationToSave();
+  void restoreSettings();
+  void rememberSession();
+  void wireEventLog(core::PipelineRunner& runner);
+  void updateAlarmsFromResult(const core::FrameResult& result);
+  void updateAlarmsFromCounters(const core::RunnerCounters& counters);
+  void showAlarms();
 
   std::shared_ptr<core::PluginRegistry> registry_;
   std::unique_ptr<PipelineSession> session_;
@@ -104,6 +156,14 @@ class MainWindow final : public QMainWindow {
   QMenu* view_menu_ = nullptr;
   QTimer slow_timer_;
   std::vector<QMetaObject::Connection> session_connections_;
+
+  std::shared_ptr<ConsoleSettings> settings_;
+  // (owner, name) of each parameter the operator edited in this session.
+  std::set<std::pair<std::string, std::string>> live_edits_;
+  EventLog* event_log_ = nullptr;
+  EventLogPanel* event_log_panel_ = nullptr;
+  AlarmConditions alarms_;
+  bool settings_saved_ = false;
 };
 
 }  // namespace docksight::ui
