@@ -6,6 +6,7 @@
 # panels/ (tracker, exposure, parameters, pose plots). Public headers are in include/, those
 # used only inside the library beside their sources.
 add_library(docksight_ui SHARED
+  src/panels/event_log_panel.cpp
   src/panels/exposure_panel.cpp
   src/panels/log_scale.cpp
   src/panels/manual_docking_panel.cpp
@@ -20,6 +21,8 @@ add_library(docksight_ui SHARED
   src/scene/scene_panel.cpp
   src/scene/scene_view.cpp
   src/scene/vtk_render_widget.cpp
+  src/session/alarm_conditions.cpp
+  src/session/event_log.cpp
   src/session/pipeline_session.cpp
   src/session/recording_controller.cpp
   src/session/replay_controller.cpp
@@ -27,6 +30,7 @@ add_library(docksight_ui SHARED
   src/session/result_dispatcher.cpp
   src/session/result_summary.cpp
   src/shell/console_options.cpp
+  src/shell/console_settings.cpp
   src/shell/health_bar.cpp
   src/shell/main_window.cpp
   src/shell/surface_format.cpp
@@ -37,6 +41,7 @@ add_library(docksight_ui SHARED
   src/video/overlay_painter.hpp
   src/video/video_panel.cpp
   src/video/video_view.cpp
+  include/docksight/ui/panels/event_log_panel.hpp
   include/docksight/ui/panels/exposure_panel.hpp
   include/docksight/ui/panels/manual_docking_panel.hpp
   include/docksight/ui/panels/parameter_panel.hpp
@@ -47,11 +52,14 @@ add_library(docksight_ui SHARED
   include/docksight/ui/scene/scene_panel.hpp
   include/docksight/ui/scene/scene_view.hpp
   include/docksight/ui/scene/vtk_render_widget.hpp
+  include/docksight/ui/session/alarm_conditions.hpp
+  include/docksight/ui/session/event_log.hpp
   include/docksight/ui/session/pipeline_session.hpp
   include/docksight/ui/session/recording_controller.hpp
   include/docksight/ui/session/replay_controller.hpp
   include/docksight/ui/session/session_configuration.hpp
   include/docksight/ui/session/result_dispatcher.hpp
+  include/docksight/ui/shell/console_settings.hpp
   include/docksight/ui/shell/health_bar.hpp
   include/docksight/ui/shell/main_window.hpp
   include/docksight/ui/video/video_panel.hpp
