@@ -455,6 +455,7 @@ core::Status MainWindow::startManualRun() {
   configuration.parameters["simulator"].insert(QStringLiteral("scenario"), QStringLiteral("manual"));
   configuration.parameters["simulator"].insert(QStringLiteral("real_time"), true);
   return runConfiguration(configuration);
+}
 
 void MainWindow::refreshSlow() {
   if (!session_) return;
