@@ -19,6 +19,7 @@ add_library(docksight_ui SHARED
   src/scene/scene_view.cpp
   src/scene/vtk_render_widget.cpp
   src/session/pipeline_session.cpp
+  src/session/manual_docking_setup.cpp
   src/session/result_dispatcher.cpp
   src/session/result_summary.cpp
   src/shell/console_options.cpp
@@ -41,6 +42,7 @@ add_library(docksight_ui SHARED
   include/docksight/ui/scene/scene_view.hpp
   include/docksight/ui/scene/vtk_render_widget.hpp
   include/docksight/ui/session/pipeline_session.hpp
+  include/docksight/ui/session/manual_docking_setup.hpp
   include/docksight/ui/session/result_dispatcher.hpp
   include/docksight/ui/shell/health_bar.hpp
   include/docksight/ui/shell/main_window.hpp

@@ -178,6 +178,7 @@ class TestManualDockingPanel : public QObject {
     window.show();
     ui::ManualDockingPanel* panel = window.manualDockingPanel();
     QVERIFY(panel);
+    QVERIFY2(panel->isEnabled(), qPrintable(panel->toolTip()));  // resources/config/manual_docking.json read
     QSignalSpy started(&window, &ui::MainWindow::sessionStarted);
     auto* start = panel->findChild<QPushButton*>(QStringLiteral("startManualRun"));
     QVERIFY(start);

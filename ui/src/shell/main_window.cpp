@@ -21,6 +21,7 @@
 #include "docksight/ui/panels/pose_plot_panel.hpp"
 #include "docksight/ui/panels/tracker_panel.hpp"
 #include "docksight/ui/scene/scene_panel.hpp"
+#include "docksight/ui/session/manual_docking_setup.hpp"
 #include "docksight/ui/session/result_dispatcher.hpp"
 #include "docksight/ui/shell/console_options.hpp"
 #include "docksight/ui/shell/health_bar.hpp"
@@ -333,29 +334,33 @@ void MainWindow::onResult(const std::shared_ptr<const core::FrameResult>& result
 }
 
 void MainWindow::wireManualDocking(QDockWidget* dock) {
-  // The simulator source's owner name in the pipeline.
-  static const std::string kSimulator = "simulator";
+  // The source flown and its manual scenario come from resources/config/manual_docking.json.
+  auto setup = loadManualDockingSetup();
+  if (!setup) {
+    manual_->setEnabled(false);
+    manual_->setToolTip(QString::fromStdString(setup.error()));
+    return;
+  }
+  manual_setup_ = setup.value();
   if (registry_) {
-    if (const auto* simulator = registry_->find(core::PluginKind::Source, kSimulator))
-      manual_->setSourceSchema(simulator->schema);
+    if (const auto* source = registry_->find(core::PluginKind::Source, manual_setup_.source))
+      manual_->setSourceSchema(source->schema);
   }
   manual_->flyFrom(video_->view());
   connect(manual_, &ManualDockingPanel::sourceParameterRequested, this, [this](const QString& name, const QVariant& value) {
-    if (session_ && session_->configuration().source == kSimulator)
-      session_->runner().setParameter(kSimulator, name.toStdString(), fromVariant(value));
+    if (session_ && session_->configuration().source == manual_setup_.source)
+      session_->runner().setParameter(manual_setup_.source, name.toStdString(), fromVariant(value));
   });
   connect(manual_, &ManualDockingPanel::manualRunRequested, this, [this] { (void)startManualRun(); });
   // However the manual run was started (the panel, the Source menu, --scenario manual), the
   // panel follows the source's values and counts the run from its first frame; any other
   // session ends a manual run (its summary is shown).
   connect(this, &MainWindow::sessionStarted, this, [this, dock] {
-    const bool manual = session_ && session_->configuration().source == kSimulator &&
-                        session_->runner().valuesOf(kSimulator).getString("scenario", "") == "manual";
-    if (!manual) {
+    const core::ParameterSet values = session_ ? session_->runner().valuesOf(manual_setup_.source) : core::ParameterSet{};
+    if (!session_ || !manual_setup_.isManualRun(session_->configuration(), values)) {
       if (manual_->runActive()) (void)manual_->endRun();
       return;
     }
-    const core::ParameterSet values = session_->runner().valuesOf(kSimulator);
     manual_->setSourceValues(values);
     manual_->beginRun();
     dock->raise();
@@ -364,11 +369,12 @@ void MainWindow::wireManualDocking(QDockWidget* dock) {
 }
 
 core::Status MainWindow::startManualRun() {
-  core::Configuration configuration = currentConfiguration();
-  configuration.source = "simulator";
-  configuration.parameters["simulator"].insert(QStringLiteral("scenario"), QStringLiteral("manual"));
-  configuration.parameters["simulator"].insert(QStringLiteral("real_time"), true);
-  return runConfiguration(configuration);
+  auto configuration = manual_setup_.applyTo(currentConfiguration());
+  if (!configuration) {
+    showMessage(QString::fromStdString(configuration.error()), true);
+    return configuration.status();
+  }
+  return runConfiguration(configuration.value());
 }
 
 void MainWindow::refreshSlow() {

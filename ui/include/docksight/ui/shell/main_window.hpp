@@ -13,6 +13,7 @@
 #include "docksight/config.hpp"
 #include "docksight/plugin_registry.hpp"
 #include "docksight/status.hpp"
+#include "docksight/ui/session/manual_docking_setup.hpp"
 #include "docksight/ui/session/pipeline_session.hpp"
 #include "docksight/ui/video/overlay_style.hpp"
 
@@ -49,7 +50,8 @@ class MainWindow final : public QMainWindow {
   core::Status runSession(std::unique_ptr<PipelineSession> session);
   // Stops the pipeline; the window stays open.
   void stopSession();
-  // Runs the simulator in scenario `manual` in real time (the Manual docking panel's Start).
+  // Lays resources/config/manual_docking.json over the running configuration (the simulator
+  // in scenario `manual`, real time) and runs it: the Manual docking panel's Start.
   core::Status startManualRun();
   PipelineSession* session() const { return session_.get(); }
 
@@ -103,6 +105,7 @@ class MainWindow final : public QMainWindow {
   ParameterPanel* parameters_ = nullptr;
   PosePlotPanel* plots_ = nullptr;
   ManualDockingPanel* manual_ = nullptr;
+  ManualDockingSetup manual_setup_;
   HealthBar* health_ = nullptr;
   QLabel* message_ = nullptr;
   QMenu* source_menu_ = nullptr;
