@@ -27,6 +27,7 @@ add_library(docksight_ui SHARED
   src/session/recording_controller.cpp
   src/session/replay_controller.cpp
   src/session/session_configuration.cpp
+  src/session/manual_docking_setup.cpp
   src/session/result_dispatcher.cpp
   src/session/result_summary.cpp
   src/shell/console_options.cpp
@@ -58,6 +59,7 @@ add_library(docksight_ui SHARED
   include/docksight/ui/session/recording_controller.hpp
   include/docksight/ui/session/replay_controller.hpp
   include/docksight/ui/session/session_configuration.hpp
+  include/docksight/ui/session/manual_docking_setup.hpp
   include/docksight/ui/session/result_dispatcher.hpp
   include/docksight/ui/shell/console_settings.hpp
   include/docksight/ui/shell/health_bar.hpp
