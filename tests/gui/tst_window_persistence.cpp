@@ -101,6 +101,16 @@ class TestWindowPersistence : public QObject {
     QCOMPARE(restored.videoPanel()->view()->zoom(), 2.0);
     restored.close();
 
+    // --settings names the file the console keeps all this in.
+    {
+      QCommandLineParser parser;
+      ui::addConsoleOptions(parser);
+      QVERIFY(parser.parse({QStringLiteral("docksight"), QStringLiteral("--settings"), QString::fromStdString(path)}));
+      QCOMPARE(ui::consoleSettingsFrom(parser)->fileName(), path);
+      QCOMPARE(static_cast<int>(ui::consoleSettingsFrom(parser)->viewPresets().scene_preset.value_or(0)),
+               static_cast<int>(ui::ScenePreset::Top));
+    }
+
     // --reset-layout: the options say so and the console forgets the file's contents.
     auto settings = ui::ConsoleSettings::openFile(path);
     const auto options = parse({"--reset-layout"}, *registry_, settings->rememberedSession());
@@ -150,6 +160,16 @@ class TestWindowPersistence : public QObject {
     QVERIFY(!options->used_remembered_source);
     QCOMPARE(options->configuration.parameters.at("simulator").value(QStringLiteral("scenario")).toString(),
              QString::fromStdString(scenario->choices.front()));
+
+    // --reset-layout forgets it before the start.
+    options = parse({"--reset-layout"}, *registry_, remembered);
+    QVERIFY(options.isOk());
+    QVERIFY(!options->used_remembered_source);
+    QCOMPARE(options->configuration.parameters.count("simulator") ? options->configuration.parameters.at("simulator")
+                                                                        .value(QStringLiteral("scenario"))
+                                                                        .toString()
+                                                                  : QString(),
+             QString());
 
     // A remembered source the registry lacks is skipped with a warning.
     ui::RememberedSession gone;
