@@ -23,6 +23,11 @@ add_dependencies(tst_parameter_panel docksight_fixture_plugins)
 docksight_add_qtest(tst_recording_replay SOURCES tst_recording_replay.cpp LIBRARIES docksight::ui LABELS gui TIMEOUT 600)
 add_dependencies(tst_recording_replay docksight_source_simulator docksight_source_sequence docksight_detector_threshold
   docksight_detector_gradient docksight_identifier_geometry docksight_solver_watt_lsq)
+# A manual docking run recorded and replayed; the recorder's overflow as an operator cue.
+docksight_add_qtest(tst_manual_run_recording SOURCES tst_manual_run_recording.cpp LIBRARIES docksight::ui LABELS gui
+  TIMEOUT 600)
+add_dependencies(tst_manual_run_recording docksight_source_simulator docksight_source_sequence
+  docksight_detector_threshold docksight_detector_gradient docksight_identifier_geometry docksight_solver_watt_lsq)
 # Which source takes --input or --scenario is read from the source plugins.
 add_dependencies(tst_console_options docksight_source_simulator docksight_source_sequence)
 
@@ -56,7 +61,7 @@ docksight_add_gl_test(tst_console_screenshot SOURCES tst_console_screenshot.cpp
 # suppress by name. Leak checking is off for them alone; ASan's memory errors and UBSan still
 # apply, and every other test keeps leak checking.
 if(DOCKSIGHT_SANITIZE)
-  foreach(test tst_main_window tst_recording_replay tst_configuration_menu tst_window_persistence tst_operator_cues
+  foreach(test tst_main_window tst_recording_replay tst_manual_run_recording tst_configuration_menu tst_window_persistence tst_operator_cues
                tst_scene_view tst_console_screenshot)
     set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT
       "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:detect_odr_violation=0")

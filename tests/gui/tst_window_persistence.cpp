@@ -71,12 +71,12 @@ class TestWindowPersistence : public QObject {
       fresh.show();
       defaults = docksOf(fresh);
     }
-    QCOMPARE(defaults.size(), std::size_t{7});
+    QCOMPARE(defaults.size(), std::size_t{10});  // every panel of the console is a dock
     std::map<QString, DockState> moved;
     {
       auto window = std::make_unique<ui::MainWindow>(registry_, ui::ConsoleSettings::openFile(path));
       window->show();
-      window->resize(1300, 900);
+      window->resize(1500, 950);  // not the default size, above the minimum
       QVERIFY(docksOf(*window) == defaults);  // nothing saved yet: the default layout
       dock(*window, "posePlotPanelDock")->close();
       window->addDockWidget(Qt::LeftDockWidgetArea, dock(*window, "trackerPanelDock"));
@@ -95,7 +95,7 @@ class TestWindowPersistence : public QObject {
     restored.show();
     QApplication::processEvents();
     QVERIFY(docksOf(restored) == moved);
-    QCOMPARE(restored.size(), QSize(1300, 900));
+    QCOMPARE(restored.size(), QSize(1500, 950));
     QCOMPARE(static_cast<int>(restored.scenePanel()->view()->preset()), static_cast<int>(ui::ScenePreset::Top));
     QVERIFY(!restored.videoPanel()->view()->isFitting());
     QCOMPARE(restored.videoPanel()->view()->zoom(), 2.0);

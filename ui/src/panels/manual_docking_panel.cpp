@@ -98,8 +98,12 @@ ManualDockingPanel::ManualDockingPanel(QWidget* parent)
   setFocusPolicy(Qt::StrongFocus);
   auto* layout = new QVBoxLayout(this);
 
-  auto* flying = new QGroupBox(tr("Flying (W/S surge, D/A sway, F/R heave, E/Q yaw, Space stop)"), this);
+  // The keys in a wrapped line rather than the box's title, so that the dock stays narrow.
+  auto* flying = new QGroupBox(tr("Flying"), this);
   auto* flying_layout = new QFormLayout(flying);
+  auto* keys = new QLabel(tr("W/S surge, D/A sway, F/R heave, E/Q yaw, Space stop"), flying);
+  keys->setWordWrap(true);
+  flying_layout->addRow(keys);
   rates_ = new QLabel(flying);
   rates_->setObjectName(QStringLiteral("pilotRates"));
   rates_->setStyleSheet(QStringLiteral("font-family: monospace; font-size: 13px"));

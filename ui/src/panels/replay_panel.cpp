@@ -31,9 +31,14 @@ ReplayPanel::ReplayPanel(ReplayController* controller, QWidget* parent) : QWidge
   speed_->setCurrentIndex(2);
   reprocess_ = new QPushButton(tr("Re-process"), this);
   reprocess_->setToolTip(tr("Run the recording again from its first frame with the current plugins and parameter values"));
-  for (QWidget* w : std::initializer_list<QWidget*>{open_, play_, pause_, step_, speed_, reprocess_}) buttons->addWidget(w);
+  // Two rows, so that the dock stays narrow enough to share a column with the others.
+  for (QWidget* w : std::initializer_list<QWidget*>{play_, pause_, step_, speed_}) buttons->addWidget(w);
   buttons->addStretch(1);
   layout->addLayout(buttons);
+  auto* recording_buttons = new QHBoxLayout();
+  for (QWidget* w : std::initializer_list<QWidget*>{open_, reprocess_}) recording_buttons->addWidget(w);
+  recording_buttons->addStretch(1);
+  layout->addLayout(recording_buttons);
 
   auto* seek_row = new QHBoxLayout();
   slider_ = new QSlider(Qt::Horizontal, this);

@@ -7,6 +7,7 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QLabel>
@@ -144,6 +145,7 @@ MainWindow::MainWindow(std::shared_ptr<core::PluginRegistry> registry, std::shar
   connect(tracker_, &TrackerPanel::alarmsAcknowledged, this, &MainWindow::acknowledgeAlarms);
 
   wireManualDocking(manual_dock);
+  wireRecorder();
   connect(recording_panel_, &RecordingPanel::recordRequested, this, [this](const QString& directory) {
     const core::Status started = session_ ? recording_->start(*session_, directory)
                                           : core::Status::error("no pipeline is running: nothing to record");
@@ -451,6 +453,30 @@ void MainWindow::wireManualDocking(QDockWidget* dock) {
     manual_->beginRun();
     dock->raise();
     manual_->setFocus();
+  });
+}
+
+// The recorder's news goes where an operator looks for it: the event log, the alarms, the
+// status bar. Beside a finished recording go the session's event log (events.csv) and, for a
+// manual run, the run summary at End run (run_summary.json).
+void MainWindow::wireRecorder() {
+  connect(recording_, &RecordingController::started, this, [this](const QString& directory) {
+    event_log_->add(EventSeverity::Info, EventOrigin::Recorder, "recording to " + directory.toStdString());
+    if (manual_->runActive()) manual_->setSummaryDirectory(directory);
+  });
+  connect(recording_, &RecordingController::overflowed, this,
+          [this](quint64 count) { reportRecorderOverflow(static_cast<std::uint64_t>(count)); });
+  connect(recording_, &RecordingController::failed, this, [this](const QString& message) {
+    event_log_->add(EventSeverity::Alarm, EventOrigin::Recorder, "recording failed: " + message.toStdString());
+    showMessage(tr("recording failed: %1").arg(message), true);
+  });
+  connect(recording_, &RecordingController::stopped, this, [this](const QString& directory) {
+    event_log_->add(EventSeverity::Info, EventOrigin::Recorder, "recording complete in " + directory.toStdString());
+    const std::string path = QDir(directory).filePath(QStringLiteral("events.csv")).toStdString();
+    if (auto written = event_log_->writeCsv(path); !written)
+      showMessage(tr("the event log could not be saved with the recording: %1")
+                      .arg(QString::fromStdString(written.message())),
+                  true);
   });
 }
 

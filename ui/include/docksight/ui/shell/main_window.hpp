@@ -154,6 +154,7 @@ class MainWindow final : public QMainWindow {
   void restoreSettings();
   void rememberSession();
   void wireEventLog(core::PipelineRunner& runner);
+  void wireRecorder();
   void updateAlarmsFromResult(const core::FrameResult& result);
   void updateAlarmsFromCounters(const core::RunnerCounters& counters);
   void showAlarms();
