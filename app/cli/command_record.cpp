@@ -52,18 +52,6 @@ void printCounts(const core::RecordingStats& stats, const std::string& directory
               stats.queue_high_water, static_cast<unsigned long long>(stats.frames_overflowed));
 }
 
-// configuration.json: the run's configuration without its source, which a replay replaces with
-// the recording itself: `process --input DIR --config DIR/configuration.json` re-processes the
-// recording with the plugins and settings that made it. (recording.json keeps it whole.)
-QJsonObject replayConfiguration(const core::Configuration& configuration) {
-  QJsonObject json = core::configurationToJson(configuration);
-  json.remove("source");
-  QJsonObject parameters = json.value("parameters").toObject();
-  parameters.remove(QString::fromStdString(configuration.source));
-  json["parameters"] = parameters;
-  return json;
-}
-
 }  // namespace
 
 int runRecordCommand(const QStringList& arguments) {
@@ -130,7 +118,7 @@ int runRecordCommand(const QStringList& arguments) {
   auto writer = core::RecordingWriter::start(directory, pipeline.camera(), pipeline.uuv(),
                                              core::recordingDescription(session.configuration, *session.registry,
                                                                                      pipeline.sourceCapabilities()),
-                                             replayConfiguration(session.configuration), options);
+                                             core::replayConfiguration(session.configuration), options);
   if (!writer) {
     pipeline.stop();
     std::fprintf(stderr, "record: %s\n", writer.error().c_str());

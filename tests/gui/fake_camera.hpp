@@ -31,6 +31,7 @@ class FakeCamera final : public core::FrameSource {
     int grabs = 0;
     // The grab with this number (0: the first) times out, or fails for good; -1: none does.
     int time_out_at = -1;
+    int time_outs = 1;  // consecutive attempts from time_out_at that time out
     int fail_at = -1;
   };
 
@@ -52,7 +53,8 @@ class FakeCamera final : public core::FrameSource {
     {
       std::lock_guard lock(log_->mutex);
       const int attempt = attempts_++;
-      if (attempt == log_->time_out_at) return core::Status::timeout("fake camera: no frame in time");
+      if (log_->time_out_at >= 0 && attempt >= log_->time_out_at && attempt < log_->time_out_at + log_->time_outs)
+        return core::Status::timeout("fake camera: no frame in time");
       if (attempt == log_->fail_at) return core::Status::error("fake camera: the cable was pulled");
     }
     auto frame = std::make_shared<core::Frame>();
@@ -116,14 +118,11 @@ class FakeCamera final : public core::FrameSource {
   double gain_db_ = 0.0;
 };
 
-// A pipeline on the fake camera with the real threshold and gradient detector plugins (from the
-// build's plugin directory) and no solver.
-inline core::Result<std::unique_ptr<core::Pipeline>> fakeCameraPipeline(core::PluginRegistry& registry,
-                                                                       std::shared_ptr<FakeCamera::Log> log,
-                                                                       std::vector<cv::Point> spots,
-                                                                       double frame_rate_hz) {
+// A pipeline on `camera` (a fake source named "fake") with the real threshold and gradient
+// detector plugins (from the build's plugin directory) and no solver.
+inline core::Result<std::unique_ptr<core::Pipeline>> detectorPipeline(core::PluginRegistry& registry,
+                                                                     std::unique_ptr<core::FrameSource> camera) {
   core::PipelineComponents components;
-  auto camera = std::make_unique<FakeCamera>(std::move(log), std::move(spots), frame_rate_hz);
   components.camera = camera->cameraModel();
   components.source = {"fake", std::move(camera), {}};
   for (const std::string id : {"threshold", "gradient"}) {
@@ -139,6 +138,14 @@ inline core::Result<std::unique_ptr<core::Pipeline>> fakeCameraPipeline(core::Pl
   configuration.source = "fake";
   configuration.solver.clear();
   return core::Pipeline::fromComponents(std::move(components), configuration);
+}
+
+// The detector pipeline on the fake camera.
+inline core::Result<std::unique_ptr<core::Pipeline>> fakeCameraPipeline(core::PluginRegistry& registry,
+                                                                       std::shared_ptr<FakeCamera::Log> log,
+                                                                       std::vector<cv::Point> spots,
+                                                                       double frame_rate_hz) {
+  return detectorPipeline(registry, std::make_unique<FakeCamera>(std::move(log), std::move(spots), frame_rate_hz));
 }
 
 }  // namespace docksight::tests

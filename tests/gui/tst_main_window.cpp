@@ -114,6 +114,25 @@ class TestMainWindow : public QObject {
     window->close();
   }
 
+  // Results without a frame carry the last frame's sequence. A view that skips some of them
+  // (the dispatcher's rate limit) still hears of each event once: the gap's note comes with the
+  // first missing frame only and must not be lost with it.
+  void eventsOfSkippedResultsWithoutAFrameReachTheViews() {
+    auto log = std::make_shared<tests::FakeCamera::Log>();
+    log->time_out_at = 5;
+    log->time_outs = 40;
+    log->fail_at = 60;
+    auto window = windowOnFakeCamera(log);
+    window->dispatcher()->setMaximumRate(2.0);
+    QSignalSpy finished(&window->session()->runner(), &core::PipelineRunner::sourceFinished);
+    QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(window->trackerPanel()->events().filter(QStringLiteral("no frame after frame")).size() == 1,
+                             5000);
+    QTest::qWait(600);  // a later dispatch does not repeat it
+    QCOMPARE(window->trackerPanel()->events().filter(QStringLiteral("no frame after frame")).size(), 1);
+    window->close();
+  }
+
   void manualExposureReachesTheCamera() {
     auto log = std::make_shared<tests::FakeCamera::Log>();
     auto window = windowOnFakeCamera(log);

@@ -12,8 +12,6 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 
-#include "docksight/io/csv.hpp"
-#include "docksight/io/results_comparison.hpp"
 #include "docksight/ui/panels/manual_docking_panel.hpp"
 #include "docksight/ui/panels/tracker_panel.hpp"
 #include "docksight/ui/session/event_log.hpp"
@@ -23,6 +21,7 @@
 #include "docksight/ui/shell/health_bar.hpp"
 #include "docksight/ui/shell/main_window.hpp"
 #include "fake_camera.hpp"
+#include "replay_check.hpp"
 
 using namespace docksight;
 
@@ -41,17 +40,6 @@ core::Configuration manualRun() {
                                                        {"real_time", false},     {"loop", false},
                                                        {"seed", 7},              {"start_range_m", kStartRange_m}};
   return configuration.value();
-}
-
-bool waitForEnd(core::PipelineRunner& runner, QSignalSpy& finished, std::uint64_t frames) {
-  if (!QTest::qWaitFor([&] { return finished.count() > 0; }, 240000)) return false;
-  return QTest::qWaitFor([&] { return runner.counters().frames_processed >= frames; }, 60000);
-}
-
-core::CsvTable readTable(const QString& path) {
-  auto table = core::readCsv(path.toStdString());
-  if (!table) qFatal("%s", table.error().c_str());
-  return table.value();
 }
 
 bool logHas(const ui::EventLog& log, ui::EventOrigin origin, ui::EventSeverity severity, const QString& words) {
@@ -98,7 +86,7 @@ class TestManualRunRecording : public QObject {
     runner.setPaused(false);
     QVERIFY(QTest::qWaitFor([&] { return runner.counters().frames_processed >= kFrames / 3; }, 120000));
     for (int press = 0; press < 3; ++press) QTest::keyClick(panel, Qt::Key_D);
-    QVERIFY(waitForEnd(runner, finished, kFrames));
+    QVERIFY(tests::waitForEnd(runner, finished, kFrames));
     QVERIFY(recorder->stop());
     QCOMPARE(recorder->stats().frames_written, std::uint64_t{kFrames});
 
@@ -122,28 +110,10 @@ class TestManualRunRecording : public QObject {
     QCOMPARE(summary_file, summary);
 
     // Replayed as fast as possible and recorded again: the same results.
-    ui::ReplayController* replay = window.replayController();
-    replay->setSpeed(0.0);
-    auto base = ui::consoleDefaultConfiguration();
-    QVERIFY(base);
-    QVERIFY(replay->open(recorded, base.value(), true));
-    QCOMPARE(replay->frameCount(), kFrames);
-    core::PipelineRunner& replay_runner = window.session()->runner();
-    QSignalSpy replay_finished(&replay_runner, &core::PipelineRunner::sourceFinished);
-    const QString replayed = scratch_.filePath("replayed");
-    QVERIFY(recorder->start(*window.session(), replayed));
-    replay->play();
-    QVERIFY(waitForEnd(replay_runner, replay_finished, kFrames));
-    QVERIFY(recorder->stop());
-    const auto comparison = core::compareResults(readTable(QDir(recorded).filePath("results.csv")),
-                                                 readTable(QDir(replayed).filePath("results.csv")), {}, "manual run",
-                                                 "replay");
+    const auto comparison = tests::replayAndCompare(window, recorded, scratch_.filePath("replayed"));
     QVERIFY2(comparison, comparison.isOk() ? "" : comparison.error().c_str());
     QCOMPARE(comparison->frames_common, std::size_t{kFrames});
-    QVERIFY2(comparison->identical(),
-             qPrintable(QStringLiteral("%1 columns differ; %2 state disagreements")
-                            .arg(comparison->differing_columns.size())
-                            .arg(comparison->state_disagreements.size())));
+    QVERIFY2(comparison->identical(), qPrintable(tests::describeDifference(comparison.value())));
   }
 
   // A live camera faster than the disk, a one-frame queue: the refused frames raise the

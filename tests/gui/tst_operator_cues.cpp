@@ -70,22 +70,8 @@ class UnpluggableCamera final : public core::FrameSource {
 
 core::Result<std::unique_ptr<core::Pipeline>> unpluggablePipeline(core::PluginRegistry& registry,
                                                                  std::shared_ptr<UnpluggableCamera::Cable> cable) {
-  core::PipelineComponents components;
-  auto camera = std::make_unique<UnpluggableCamera>(std::move(cable), std::make_shared<tests::FakeCamera::Log>());
-  components.camera = camera->cameraModel();
-  components.source = {"fake", std::move(camera), {}};
-  for (const std::string id : {"threshold", "gradient"}) {
-    auto detector = registry.createDetector(id);
-    if (!detector) return detector.status();
-    components.detectors.push_back({id, std::move(detector).value(), registry.find(core::PluginKind::Detector, id)->schema});
-  }
-  auto uuv = core::loadUuvModel(std::string(DOCKSIGHT_RESOURCE_DIR) + "/models/iver2-5led.json");
-  if (!uuv) return uuv.status();
-  components.uuv = uuv.value();
-  core::Configuration configuration = fixtures::shippedConfiguration();
-  configuration.source = "fake";
-  configuration.solver.clear();
-  return core::Pipeline::fromComponents(std::move(components), configuration);
+  return tests::detectorPipeline(
+      registry, std::make_unique<UnpluggableCamera>(std::move(cable), std::make_shared<tests::FakeCamera::Log>()));
 }
 
 bool logHas(const ui::EventLog& log, ui::EventSeverity severity, ui::EventOrigin origin, const QString& text) {

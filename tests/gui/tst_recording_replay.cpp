@@ -22,6 +22,7 @@
 #include "docksight/ui/shell/console_options.hpp"
 #include "docksight/ui/shell/main_window.hpp"
 #include "fake_camera.hpp"
+#include "replay_check.hpp"
 
 using namespace docksight;
 
@@ -38,17 +39,6 @@ core::Configuration simulatorRun() {
   configuration->parameters["simulator"] =
       QJsonObject{{"scenario", "docking"}, {"frames", kFrames}, {"real_time", false}, {"loop", false}, {"seed", 5}};
   return configuration.value();
-}
-
-bool waitForEnd(core::PipelineRunner& runner, QSignalSpy& finished, std::uint64_t frames) {
-  if (!QTest::qWaitFor([&] { return finished.count() > 0; }, 240000)) return false;
-  return QTest::qWaitFor([&] { return runner.counters().frames_processed >= frames; }, 60000);
-}
-
-core::CsvTable readTable(const QString& path) {
-  auto table = core::readCsv(path.toStdString());
-  if (!table) qFatal("%s", table.error().c_str());
-  return table.value();
 }
 
 }  // namespace
@@ -90,7 +80,7 @@ class TestRecordingReplay : public QObject {
     QVERIFY(recorder->isRecording());
     QVERIFY(!recorder->start(*window.session(), scratch_.filePath("other")));  // one at a time
     runner.setPaused(false);
-    QVERIFY(waitForEnd(runner, finished, kFrames));
+    QVERIFY(tests::waitForEnd(runner, finished, kFrames));
     QVERIFY(recorder->stop());
     QCOMPARE(stopped.count(), 1);
     QCOMPARE(stopped.first().first().toString(), recorded_);
@@ -107,34 +97,13 @@ class TestRecordingReplay : public QObject {
 
     // Replay as fast as possible (every frame processed), recorded again from its first frame.
     ui::ReplayController* replay = window.replayController();
-    replay->setSpeed(0.0);
-    auto base = ui::consoleDefaultConfiguration();
-    QVERIFY(base);
-    QVERIFY(replay->open(recorded_, base.value(), true));
+    const auto comparison = tests::replayAndCompare(window, recorded_, scratch_.filePath("replayed"));
+    QVERIFY2(comparison, comparison.isOk() ? "" : comparison.error().c_str());
     QVERIFY(replay->isActive());
     QCOMPARE(replay->frameCount(), kFrames);
     QVERIFY(replay->recorded() && replay->recorded()->size() == std::size_t{kFrames});
-    core::PipelineRunner& replay_runner = window.session()->runner();
-    QVERIFY(replay_runner.isPaused());
-    QSignalSpy replay_finished(&replay_runner, &core::PipelineRunner::sourceFinished);
-    const QString replayed = scratch_.filePath("replayed");
-    QVERIFY(recorder->start(*window.session(), replayed));
-    replay->play();
-    QVERIFY(waitForEnd(replay_runner, replay_finished, kFrames));
-    QVERIFY(recorder->stop());
-
-    const auto comparison = core::compareResults(readTable(QDir(recorded_).filePath("results.csv")),
-                                                 readTable(QDir(replayed).filePath("results.csv")), {}, "recorded",
-                                                 "replayed");
-    QVERIFY2(comparison, comparison.isOk() ? "" : comparison.error().c_str());
     QCOMPARE(comparison->frames_common, std::size_t{kFrames});
-    QVERIFY2(comparison->identical(),
-             qPrintable(QStringLiteral("%1 columns differ, first %2; %3 state disagreements")
-                            .arg(comparison->differing_columns.size())
-                            .arg(comparison->differing_columns.empty()
-                                     ? QString()
-                                     : QString::fromStdString(comparison->differing_columns.front().column))
-                            .arg(comparison->state_disagreements.size())));
+    QVERIFY2(comparison->identical(), qPrintable(tests::describeDifference(comparison.value())));
 
     // The readout compared every frame: the states agree, the poses differ only by the
     // recording's rounding of them (4 decimals).

@@ -82,4 +82,13 @@ Result<std::optional<SourceCapabilities>> recordedCapabilities(const std::string
   return std::optional<SourceCapabilities>(capabilities);
 }
 
+QJsonObject replayConfiguration(const Configuration& configuration) {
+  QJsonObject json = configurationToJson(configuration);
+  json.remove("source");
+  QJsonObject parameters = json.value("parameters").toObject();
+  parameters.remove(QString::fromStdString(configuration.source));
+  json["parameters"] = parameters;
+  return json;
+}
+
 }  // namespace docksight::core

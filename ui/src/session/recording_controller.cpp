@@ -32,7 +32,7 @@ core::Status RecordingController::start(PipelineSession& session, const QString&
   if (session.registry())
     description = core::recordingDescription(in_force, *session.registry(), runner.sourceCapabilities());
   auto writer = core::RecordingWriter::start(directory.toStdString(), runner.camera(), runner.uuv(), description,
-                                             recordingConfiguration(in_force), options);
+                                             core::replayConfiguration(in_force), options);
   if (!writer) return writer.status();
   writer_ = std::shared_ptr<core::RecordingWriter>(std::move(writer).value());
   directory_ = directory;

@@ -59,10 +59,11 @@ void ResultDispatcher::dispatch() {
   last_source_ = result;
   // Frames this view skipped may hold transitions and warnings: hand them on with the newest
   // result (a copy sharing the frame's pixels) so that no reason is lost.
+  // The runner's events since the last dispatch end with this result's own; any more came with
+  // results skipped here. (Not told apart by sequence: results without a frame carry the last
+  // frame's sequence.)
   const std::vector<core::RunnerEvent> events = runner_->eventsSince(event_cursor_);
-  const auto skipped = std::count_if(events.begin(), events.end(),
-                                     [&result](const core::RunnerEvent& e) { return e.sequence != result->sequence; });
-  if (skipped > 0) {
+  if (events.size() != result->events.size()) {
     auto merged = std::make_shared<core::FrameResult>(*result);
     merged->events.clear();
     for (const auto& event : events) merged->events.push_back(event.text);

@@ -19,13 +19,4 @@ core::Configuration configurationInForce(const PipelineSession& session) {
   return configuration;
 }
 
-QJsonObject recordingConfiguration(const core::Configuration& configuration) {
-  QJsonObject json = core::configurationToJson(configuration);
-  json.remove("source");
-  QJsonObject parameters = json.value("parameters").toObject();
-  parameters.remove(QString::fromStdString(configuration.source));
-  json["parameters"] = parameters;
-  return json;
-}
-
 }  // namespace docksight::ui

@@ -21,6 +21,11 @@ QJsonObject recordingDescription(const Configuration& configuration, const Plugi
 // recording.json's "source_capabilities" object.
 QJsonObject capabilitiesToJson(const SourceCapabilities& capabilities);
 
+// configuration.json of a recording: `configuration` without its source and the source's
+// parameters, which a replay replaces with the recording itself: `process --input DIR --config
+// DIR/configuration.json` (or the console's replay) re-processes DIR as it was made.
+QJsonObject replayConfiguration(const Configuration& configuration);
+
 // The source capabilities the recording in `directory` states; nullopt when the directory has
 // no recording.json (a sequence that was not recorded by DockSight). A recording.json that
 // cannot be read, or whose capabilities are missing or implausible, is an error naming the

@@ -12,9 +12,6 @@ namespace docksight::ui {
 
 core::Configuration configurationInForce(const PipelineSession& session);
 
-// configuration.json of a recording: `configuration` without its source and the source's
-// parameters, which a replay replaces with the recording itself (as `docksight-cli record`
-// writes it: `--config DIR/configuration.json` re-processes DIR as it was made).
-QJsonObject recordingConfiguration(const core::Configuration& configuration);
+// configuration.json of a recording is core::replayConfiguration (docksight/io/recording_description.hpp).
 
 }  // namespace docksight::ui
