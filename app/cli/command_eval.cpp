@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "docksight/io/json_file.hpp"
 #include "docksight/parameter_owners.hpp"
+#include "docksight/pose/pose_consistency.hpp"
 #include "docksight/pose/pose_error_statistics.hpp"
 #include "docksight/stop_signals.hpp"
 #include "pipeline_setup.hpp"
@@ -147,6 +148,21 @@ void printTable(const core::PoseErrorStatistics& statistics) {
               statistics.invalidCount(), statistics.homingCount(), statistics.ambiguousCount());
 }
 
+// Whether the solver's covariance describes its errors (ALGORITHMS section 6; issue: an honest
+// error budget): NEES against its 95 % chi-square band, per LED-count group.
+void printConsistency(const core::PoseConsistency& consistency) {
+  std::printf("\nPose covariance consistency (NEES, 6 degrees of freedom; honest: mean inside the band, median "
+              "5.35, 0.05 above the 95 %% point)\n");
+  std::printf("%-12s %8s %10s %22s %8s %10s %14s\n", "", "poses", "mean", "95 % band of the mean", "inside",
+              "median", "above 95 % pt");
+  for (int min_leds : {3, 4, 5}) {
+    const core::NeesSummary s = consistency.summary(min_leds);
+    if (s.count == 0) continue;
+    std::printf("%d%-11s %8zu %10.3f %10.3f - %-9.3f %8s %10.3f %14.3f\n", min_leds, min_leds < 5 ? "+ LEDs" : " LEDs",
+                s.count, s.mean, s.band_low, s.band_high, s.inside() ? "yes" : "no", s.median, s.fraction_above_95);
+  }
+}
+
 }  // namespace
 
 int runEvalCommand(const QStringList& arguments) {
@@ -199,6 +215,7 @@ int runEvalCommand(const QStringList& arguments) {
     return 1;
   }
   core::PoseErrorStatistics statistics;
+  core::PoseConsistency consistency;
   DetectionScore detection;
   long long processed = 0;
   const auto started = std::chrono::steady_clock::now();
@@ -219,6 +236,7 @@ int runEvalCommand(const QStringList& arguments) {
     ++processed;
     if (!result->frame->truth) continue;
     statistics.add(result->frame->truth->pose, result->measurement.value_or(core::PoseSolution{}));
+    consistency.add(result->frame->truth->pose, result->measurement.value_or(core::PoseSolution{}));
     detection.add(result.value(), radius_px);
   }
   const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -229,6 +247,7 @@ int runEvalCommand(const QStringList& arguments) {
               pipeline.solverId().c_str(),
               pipeline.mode() == core::PipelineMode::SingleFrame ? "single frame" : "tracking");
   printTable(statistics);
+  printConsistency(consistency);
   const QJsonObject detection_json = detection.toJson();
   std::printf("Detection: recall %.3f (any fused detection), %.3f (identified); false reported per frame %.3f; "
               "identification accuracy %.3f\n",
@@ -247,6 +266,7 @@ int runEvalCommand(const QStringList& arguments) {
   if (parser.isSet("json")) {
     QJsonObject json = statistics.toJson();
     json.insert("detection", detection_json);
+    json.insert("nees", consistency.toJson());
     json.insert("frames_per_second", fps);
     json.insert("solver", QString::fromStdString(pipeline.solverId()));
     json.insert("input", parser.value("input"));

@@ -12,4 +12,5 @@ target_sources(docksight_core PRIVATE
   watt_lsq_pose.cpp
   led_visibility.cpp
   pose_error_statistics.cpp
+  pose_consistency.cpp
 )

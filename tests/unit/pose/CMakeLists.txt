@@ -8,3 +8,4 @@ docksight_add_qtest(tst_p3p SOURCES tst_p3p.cpp pose_test_support.hpp LIBRARIES 
 docksight_add_qtest(tst_led_assignment SOURCES tst_led_assignment.cpp pose_test_support.hpp
   LIBRARIES docksight_geometry_identifier LABELS pose)
 docksight_add_qtest(tst_pose_error_statistics SOURCES tst_pose_error_statistics.cpp pose_test_support.hpp LABELS pose)
+docksight_add_qtest(tst_pose_consistency SOURCES tst_pose_consistency.cpp pose_test_support.hpp LABELS pose)
