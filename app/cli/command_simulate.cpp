@@ -1,15 +1,20 @@
 // docksight-cli simulate --scenario docking|docking-5ma|barge|static --out DIR [--seed N]
-//                        [--frames N] [--exposure-us E] [--gain-db G] [--depth-m D]
-//                        [--camera FILE] [--uuv FILE] [--force]
+//                        [--frames N] [--exposure controller|truth] [--exposure-us E]
+//                        [--exposure-schedule FILE] [--settle-frames N] [--controller-config FILE]
+//                        [--gain-db G] [--depth-m D] [--camera FILE] [--uuv FILE] [--force]
+// Exposure: by default the tracker's controller (closed loop, as on the camera); a fixed value,
+// an operator's schedule, or the true pose's oracle exposure only when asked.
 #include <cmath>
 #include <cstdio>
 
 #include <QCommandLineParser>
 
 #include "commands.hpp"
+#include "controller_exposure.hpp"
 #include "docksight/config.hpp"
 #include "docksight/io/model_files.hpp"
 #include "docksight/simulator/simulation_run.hpp"
+#include "docksight/simulator/simulator.hpp"
 #include "docksight/stop_signals.hpp"
 
 namespace docksight::cli {
@@ -37,7 +42,22 @@ int runSimulateCommand(const QStringList& arguments) {
   parser.addOption({"force", "Write into --out even if it holds other files (never over a sequence)."});
   parser.addOption({"seed", "Seed of noise and motion (default 1).", "n", "1"});
   parser.addOption({"frames", "Number of frames (default: the scenario's own length).", "n", "0"});
-  parser.addOption({"exposure-us", "Fixed exposure in microseconds (default: per-frame automatic).", "us"});
+  parser.addOption({"exposure",
+                    "How each frame's exposure is set: auto (default: operator for a scenario with a trial operator, "
+                    "barge and static; controller otherwise), operator (per test setting, the exposure that suits a "
+                    "nominal nose-on view at the setting's range and depth, held over its poses), controller (the "
+                    "tracker's exposure controller runs on every rendered frame and sets the next one's, as on the "
+                    "camera) or truth (picked from each frame's true pose: an oracle no camera has; for comparisons).",
+                    "mode", "auto"});
+  parser.addOption({"exposure-us", "Fixed exposure in microseconds for every frame (replaces --exposure).", "us"});
+  parser.addOption({"exposure-schedule",
+                    "An operator's exposure schedule, CSV 'from_frame,exposure_us' (replaces --exposure).", "file"});
+  parser.addOption({"settle-frames",
+                    "Controller exposure, scenarios that hold poses (barge, static): frames taken at each new pose "
+                    "before the first recorded one, so the exposure settles (default 10).",
+                    "n", "10"});
+  parser.addOption({"controller-config",
+                    "Configuration whose tracker sets the exposure (default: the default configuration).", "file"});
   parser.addOption({"gain-db", "Gain in dB (default 0).", "db", "0"});
   parser.addOption({"depth-m", "Camera depth in metres (default: the scenario's own).", "m"});
   parser.addOption({"camera", "camera.json (default: the default configuration's default_models.camera).", "file"});
@@ -69,6 +89,37 @@ int runSimulateCommand(const QStringList& arguments) {
     return 2;
   }
   if (parser.isSet("exposure-us")) options.exposure_us = exposure_us;
+  const QString exposure_mode = parser.value("exposure");
+  if (exposure_mode != "auto" && exposure_mode != "operator" && exposure_mode != "controller" &&
+      exposure_mode != "truth") {
+    std::fprintf(stderr, "simulate: --exposure must be auto, operator, controller or truth, got '%s'\n",
+                 qPrintable(exposure_mode));
+    return 2;
+  }
+  if (parser.isSet("exposure-us") && parser.isSet("exposure-schedule")) {
+    std::fputs("simulate: --exposure-us and --exposure-schedule exclude each other\n", stderr);
+    return 2;
+  }
+  if (parser.isSet("exposure") && (parser.isSet("exposure-us") || parser.isSet("exposure-schedule"))) {
+    std::fputs("simulate: --exposure excludes --exposure-us and --exposure-schedule (they fix the exposure)\n", stderr);
+    return 2;
+  }
+  options.settle_frames = parser.value("settle-frames").toInt(&ok);
+  if (!ok || options.settle_frames < 0 || options.settle_frames > 1000) {
+    std::fprintf(stderr, "simulate: --settle-frames must be a whole number from 0 to 1000, got '%s'\n",
+                 qPrintable(parser.value("settle-frames")));
+    return 2;
+  }
+  if (parser.isSet("exposure-schedule")) {
+    auto schedule = core::ExposureSchedule::load(parser.value("exposure-schedule").toStdString(),
+                                                 core::SceneRenderer::kMinExposure_us,
+                                                 core::SceneRenderer::kMaxExposure_us);
+    if (!schedule) {
+      std::fprintf(stderr, "simulate: %s\n", schedule.error().c_str());
+      return 2;
+    }
+    options.exposure_schedule = std::move(schedule).value();
+  }
   if (parser.isSet("depth-m")) options.scenario_options.depth_m = depth_m;
 
   // The models the default configuration names, unless the options name others.
@@ -93,6 +144,19 @@ int runSimulateCommand(const QStringList& arguments) {
   if (!uuv) {
     std::fprintf(stderr, "simulate: %s\n", uuv.error().c_str());
     return 1;
+  }
+  const bool fixed = options.exposure_us || options.exposure_schedule;
+  const bool has_operator = core::scenarioHasOperator(options.scenario);
+  options.operator_exposure = !fixed && (exposure_mode == "operator" || (exposure_mode == "auto" && has_operator));
+  const bool closed_loop = !fixed && (exposure_mode == "controller" || (exposure_mode == "auto" && !has_operator));
+  if (closed_loop) {
+    auto controller = controllerExposure(parser.value("controller-config").toStdString(), camera_path, uuv_path);
+    if (!controller) {
+      std::fprintf(stderr, "simulate: %s\n", controller.error().c_str());
+      return 1;
+    }
+    options.exposure_feedback = std::move(controller->feedback);
+    options.initial_exposure_us = controller->initial_exposure_us;
   }
   core::installStopSignals();  // a stop keeps the frames written so far as a whole sequence
   auto summary = core::runSimulation(options, camera.value(), uuv.value(), [](std::size_t done, std::size_t total) {

@@ -35,6 +35,7 @@ class TestCli final : public QObject {
   void pluginsJsonCarriesSchemasAndHints();
   void simulateWritesASequence();
   void evalScoresASequence();
+  void simulateExposureIsChosen();
   void singleFrameCarriesNothingBetweenFrames();
   void sourceShortcutsAreChecked_data();
   void sourceShortcutsAreChecked();
@@ -107,6 +108,10 @@ void TestCli::evalScoresASequence() {
   QCOMPARE(root.value("solver").toString(), QStringLiteral("watt-lsq"));
   QVERIFY(root.value("detection").toObject().contains("identification_accuracy"));
   QCOMPARE(root.value("detection").toObject().value("frames").toInt(), 12);
+  QVERIFY(run.out.contains("NEES"));
+  const QJsonObject nees = root.value("nees").toObject().value("3+").toObject();
+  QVERIFY(nees.contains("mean") && nees.contains("band_low") && nees.contains("band_high"));
+  QVERIFY(nees.value("band_low").toDouble() < 6.0 && nees.value("band_high").toDouble() > 6.0);
   const Run tracking = runCli({"eval", "--input", sequence(), "--tracking"});
   QVERIFY2(tracking.exit_code == 0, tracking.err.constData());
   QVERIFY(tracking.out.contains("tracking"));
@@ -118,6 +123,39 @@ void TestCli::evalScoresASequence() {
 
 // --single-frame solves every frame alone: the rows of frames 6-11 are the same whether the
 // run starts at frame 0 or at frame 6.
+// The exposure of a simulated run: an operator's schedule file is followed frame by frame; the
+// oracle only when asked; contradictory or bad choices are refused with the option named.
+void TestCli::simulateExposureIsChosen() {
+  const QString schedule = work_.filePath("exposure-schedule.csv");
+  {
+    QFile file(schedule);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("from_frame,exposure_us\n0,250\n2,4000\n");
+  }
+  const QString directory = work_.filePath("scheduled-seq");
+  const Run run = runCli({"simulate", "--scenario", "static", "--frames", "3", "--exposure-schedule", schedule, "--out",
+                          directory});
+  QVERIFY2(run.exit_code == 0, run.err.constData());
+  QFile frames(directory + "/frames.csv");
+  QVERIFY(frames.open(QIODevice::ReadOnly));
+  const QList<QByteArray> lines = frames.readAll().split('\n');
+  QVERIFY(lines.size() >= 4);
+  QCOMPARE(lines[1].split(',').value(2).toDouble(), 250.0);
+  QCOMPARE(lines[3].split(',').value(2).toDouble(), 4000.0);
+  const Run truth = runCli({"simulate", "--scenario", "static", "--frames", "1", "--exposure", "truth", "--out",
+                            work_.filePath("truth-seq")});
+  QVERIFY2(truth.exit_code == 0, truth.err.constData());
+  const Run bad_mode = runCli({"simulate", "--exposure", "guess", "--out", work_.filePath("y")});
+  QCOMPARE(bad_mode.exit_code, 2);
+  QVERIFY(bad_mode.err.contains("--exposure"));
+  const Run both = runCli({"simulate", "--exposure-us", "100", "--exposure-schedule", schedule, "--out", work_.filePath("z")});
+  QCOMPARE(both.exit_code, 2);
+  const Run no_operator = runCli({"simulate", "--scenario", "docking", "--frames", "1", "--exposure", "operator", "--out",
+                                  work_.filePath("w")});
+  QVERIFY(no_operator.exit_code != 0);
+  QVERIFY2(no_operator.err.contains("no operator"), no_operator.err.constData());
+}
+
 void TestCli::singleFrameCarriesNothingBetweenFrames() {
   const QString whole = work_.filePath("whole.csv");
   const QString tail = work_.filePath("tail.csv");

@@ -10,6 +10,7 @@ target_sources(docksight_core PRIVATE
   random.cpp
   scene_conditions.cpp
   scene_renderer.cpp
+  exposure_schedule.cpp
   sensor_model.cpp
   simulation_run.cpp
   water_model.cpp

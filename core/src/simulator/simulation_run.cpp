@@ -1,6 +1,8 @@
 #include "docksight/simulator/simulation_run.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 
 #include "docksight/io/sequence.hpp"
@@ -8,6 +10,20 @@
 #include "sensor_model.hpp"
 
 namespace docksight::core {
+
+namespace {
+
+// What a camera does with an exposure command: clamp to its limits, whole microseconds.
+double clampedExposure_us(double exposure_us) {
+  return std::round(std::clamp(exposure_us, SceneRenderer::kMinExposure_us, SceneRenderer::kMaxExposure_us));
+}
+
+bool samePose(const Pose& a, const Pose& b) {
+  return a.position_m == b.position_m && a.roll_rad == b.roll_rad && a.pitch_rad == b.pitch_rad &&
+         a.yaw_rad == b.yaw_rad;
+}
+
+}  // namespace
 
 Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, const CameraModel& camera,
                                            const UuvModel& uuv,
@@ -20,6 +36,11 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
   if (!(std::isfinite(options.gain_db) && options.gain_db >= 0.0 && options.gain_db <= simulator::kMaxGain_db))
     return Status::error("gain must be between 0 and " + shortNumber(simulator::kMaxGain_db) + " dB, got " +
                          shortNumber(options.gain_db));
+  if (!options.exposure_us && !options.exposure_schedule && options.exposure_feedback &&
+      !(std::isfinite(options.initial_exposure_us) && options.initial_exposure_us > 0.0))
+    return Status::error("the initial exposure must be a positive number of microseconds");
+  if (options.settle_frames < 0 || options.settle_frames > 1000)
+    return Status::error("settle frames must be from 0 to 1000, got " + std::to_string(options.settle_frames));
   auto scenario = makeScenario(options.scenario, options.scenario_options);
   if (!scenario) return scenario.status();
   std::optional<SceneRenderer> renderer;
@@ -34,6 +55,28 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
   SimulationRunSummary summary;
 
   const std::size_t total = scenario.value()->frameCount();
+  const bool by_operator = !options.exposure_us && !options.exposure_schedule && options.operator_exposure;
+  if (by_operator && !scenario.value()->operatorReference(0))
+    return Status::error("the " + options.scenario + " scenario has no operator to set the exposure");
+  const bool closed_loop = !options.exposure_us && !options.exposure_schedule && !by_operator && options.exposure_feedback;
+  // The operator's exposure for the reference last seen: one setting, one exposure.
+  std::optional<Pose> operator_reference_pose;
+  double operator_exposure_us = 0.0;
+  double loop_exposure_us = clampedExposure_us(options.initial_exposure_us);
+  // The feedback sees its own continuous clock and frame count: settling frames are frames it
+  // takes, though the sequence does not keep them.
+  std::uint64_t feedback_frames = 0;
+  const double frame_period_s = 1.0 / options.scenario_options.frame_rate_hz;
+  const auto feed = [&](const Frame& frame) {
+    Frame seen = frame;
+    seen.sequence = feedback_frames;
+    seen.timestamp_ns = static_cast<std::int64_t>(std::llround(static_cast<double>(feedback_frames) * frame_period_s * 1e9));
+    ++feedback_frames;
+    // A camera taking frames at the scenario's rate exposes no longer than a frame period.
+    if (const auto next = options.exposure_feedback(seen))
+      loop_exposure_us = clampedExposure_us(std::min(*next, frame_period_s * 1e6));
+  };
+  std::optional<Pose> previous_pose;
   for (std::size_t index = 0; index < total; ++index) {
     const auto sample = scenario.value()->sample(index);
     if (!sample) break;
@@ -46,13 +89,48 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
     request.timestamp_ns = sample->timestamp_ns;
     Result<Frame> frame = Status::error("no frame");
     try {
-      request.exposure_us = options.exposure_us ? std::round(*options.exposure_us) : renderer->autoExposure_us(request);
+      if (closed_loop && options.settle_frames > 0 && scenario.value()->holdsPoses() &&
+          !(previous_pose && samePose(*previous_pose, sample->pose))) {
+        for (int settle = 0; settle < options.settle_frames; ++settle) {
+          RenderRequest settling = request;
+          settling.exposure_us = loop_exposure_us;
+          // Its own noise: a frame the camera took before the recorded one.
+          settling.frame_index = total + feedback_frames;
+          auto settled = renderer->render(settling);
+          if (!settled) return Status::error("frame " + std::to_string(index) + " (settling): " + settled.error());
+          feed(settled.value());
+        }
+      }
+      if (options.exposure_us) request.exposure_us = std::round(*options.exposure_us);
+      else if (options.exposure_schedule) request.exposure_us = std::round(options.exposure_schedule->exposureAt_us(index));
+      else if (by_operator) {
+        const auto reference = scenario.value()->operatorReference(index);
+        if (!reference) return Status::error("frame " + std::to_string(index) + ": the scenario's operator has no view");
+        if (!operator_reference_pose || !samePose(*operator_reference_pose, reference->pose) ||
+            reference->conditions.depth_m != request.conditions.depth_m) {
+          RenderRequest nominal = request;
+          nominal.pose = reference->pose;
+          nominal.conditions = reference->conditions;
+          operator_exposure_us = std::round(renderer->autoExposure_us(nominal));
+          operator_reference_pose = reference->pose;
+        }
+        request.exposure_us = operator_exposure_us;
+      } else if (closed_loop) request.exposure_us = loop_exposure_us;
+      else request.exposure_us = renderer->autoExposure_us(request);
       frame = renderer->render(request);
     } catch (const std::exception& e) {
       frame = Status::error(std::string("cannot be rendered: ") + e.what());
     }
     if (!frame) return Status::error("frame " + std::to_string(index) + ": " + frame.error());
     if (Status written = writer.value()->write(frame.value()); !written) return written;
+    if (closed_loop) {
+      try {
+        feed(frame.value());
+      } catch (const std::exception& e) {
+        return Status::error("frame " + std::to_string(index) + ": the exposure feedback failed: " + e.what());
+      }
+    }
+    previous_pose = sample->pose;
     if (progress && !progress(index + 1, total)) {
       summary.stopped = index + 1 < total;
       break;

@@ -67,11 +67,21 @@ class Scenario {
   // Empty past the end (frame_index >= frameCount()).
   virtual std::optional<ScenarioSample> sample(std::size_t frame_index) const = 0;
   virtual std::size_t frameCount() const = 0;
+  // True when the UUV is set at discrete poses and held there for several frames (a ground-truth
+  // matrix), false for continuous motion: a closed-loop run lets the exposure settle at each new
+  // held pose before it records, as a trial's operator waits for the image to steady.
+  virtual bool holdsPoses() const { return false; }
+  // What a trial's operator set the exposure on for this frame, when the scenario has an
+  // operator: a nominal view of the test setting (barge: the UUV nose-on on the optical axis at
+  // the setting's range and depth), not the frame's own pose. Empty when it has none.
+  virtual std::optional<ScenarioSample> operatorReference(std::size_t /*frame_index*/) const { return std::nullopt; }
 };
 
 // "docking", "docking-5ma", "barge" or "static"; unknown names and bad options fail with the
 // reason.
 Result<std::unique_ptr<Scenario>> makeScenario(const std::string& name, const ScenarioOptions& options);
 std::vector<std::string> scenarioNames();
+// Whether the named scenario has a trial operator who sets the exposure (Scenario::operatorReference).
+bool scenarioHasOperator(const std::string& name);
 
 }  // namespace docksight::core

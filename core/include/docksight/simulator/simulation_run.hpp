@@ -7,6 +7,7 @@
 #include <string>
 
 #include "docksight/camera_model.hpp"
+#include "docksight/simulator/exposure_schedule.hpp"
 #include "docksight/simulator/scenario.hpp"
 #include "docksight/status.hpp"
 #include "docksight/uuv_model.hpp"
@@ -17,9 +18,25 @@ struct SimulationRunOptions final {
   std::string scenario = "docking";
   ScenarioOptions scenario_options;
   std::string out_directory;
-  // Fixed exposure for every frame; unset: each frame gets SceneRenderer::autoExposure_us
-  // (the brightest LED's peak near full scale), as an operator would have set it.
+  // Each frame's exposure, by the first of these that is set:
+  //  - a fixed exposure for every frame;
   std::optional<double> exposure_us;
+  //  - an operator's schedule;
+  std::optional<ExposureSchedule> exposure_schedule;
+  //  - the trial operator's: for each test setting, the exposure that suits the scenario's
+  //    operator reference (a nominal view of the setting, not the frame's own pose), held over
+  //    all the setting's poses; refused for a scenario without an operator;
+  bool operator_exposure = false;
+  //  - closed loop: every rendered frame goes to the feedback (a tracker's exposure controller),
+  //    whose answer applies from the next frame on, starting at `initial_exposure_us`;
+  ExposureFeedback exposure_feedback;
+  double initial_exposure_us = 10000.0;
+  //    at each new pose of a scenario that holds poses, this many frames are rendered for the
+  //    feedback alone before the first written one (the exposure settles, as a trial's operator
+  //    waits for it before recording the pose);
+  int settle_frames = 0;
+  //  - none of these: SceneRenderer::autoExposure_us of the true pose (the brightest LED's peak
+  //    near full scale), an oracle no camera has; for comparisons only.
   double gain_db = 0.0;
   // Write into a directory that holds other files (never into an existing sequence).
   bool into_non_empty_directory = false;

@@ -31,6 +31,7 @@ BargeScenario::BargeScenario(const ScenarioOptions& options) : options_(options)
             const double bearing = degToRad(bearing_deg);
             PoseEntry entry;
             entry.depth_m = depth;
+            entry.range_m = range;
             // The UUV is above the camera by `vertical`: negative nu.
             entry.pose.position_m = Eigen::Vector3d(range * std::cos(bearing), range * std::sin(bearing), -vertical);
             entry.pose.yaw_rad = wrapAngle(std::numbers::pi + bearing + degToRad(yaw_off_deg));
@@ -55,6 +56,19 @@ std::optional<ScenarioSample> BargeScenario::sample(std::size_t frame_index) con
   sample.conditions = base_;
   sample.conditions.depth_m = entry.depth_m;
   return sample;
+}
+
+std::optional<ScenarioSample> BargeScenario::operatorReference(std::size_t frame_index) const {
+  auto reference = sample(frame_index);
+  if (!reference) return std::nullopt;
+  const std::size_t per_pose = static_cast<std::size_t>(options_.frames_per_pose);
+  const PoseEntry& entry = poses_[(frame_index / per_pose) % poses_.size()];
+  // Nose-on, level, on the axis, with the mounting roll the setup has.
+  reference->pose = Pose{};
+  reference->pose.position_m = Eigen::Vector3d(entry.range_m, 0.0, 0.0);
+  reference->pose.yaw_rad = std::numbers::pi;
+  reference->pose.roll_rad = entry.pose.roll_rad;
+  return reference;
 }
 
 }  // namespace docksight::core::simulator

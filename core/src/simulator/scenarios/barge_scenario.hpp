@@ -24,12 +24,15 @@ class BargeScenario final : public Scenario {
   std::string name() const override { return "barge"; }
   std::optional<ScenarioSample> sample(std::size_t frame_index) const override;
   std::size_t frameCount() const override { return frames_; }
+  bool holdsPoses() const override { return true; }
+  std::optional<ScenarioSample> operatorReference(std::size_t frame_index) const override;
   std::size_t poseCount() const { return poses_.size(); }
 
  private:
   struct PoseEntry final {
     Pose pose;
     double depth_m = 20.0;
+    double range_m = 0.0;  // the setting's range (the pose's before the offsets)
   };
   ScenarioOptions options_;
   SceneConditions base_;

@@ -34,4 +34,11 @@ Result<std::unique_ptr<Scenario>> makeScenario(const std::string& name, const Sc
   return scenario;
 }
 
+bool scenarioHasOperator(const std::string& name) {
+  ScenarioOptions options;
+  options.frames = 1;
+  auto scenario = makeScenario(name, options);
+  return scenario && scenario.value()->operatorReference(0).has_value();
+}
+
 }  // namespace docksight::core

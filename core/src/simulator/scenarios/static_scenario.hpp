@@ -14,6 +14,9 @@ class StaticScenario final : public Scenario {
   std::string name() const override { return "static"; }
   std::optional<ScenarioSample> sample(std::size_t frame_index) const override;
   std::size_t frameCount() const override { return frames_; }
+  bool holdsPoses() const override { return true; }
+  // The one pose is the operator's view.
+  std::optional<ScenarioSample> operatorReference(std::size_t frame_index) const override { return sample(frame_index); }
 
  private:
   ScenarioOptions options_;

@@ -1,0 +1,50 @@
+#include "controller_exposure.hpp"
+
+#include <filesystem>
+
+#include "docksight/config.hpp"
+#include "docksight/parameter_owners.hpp"
+#include "docksight/pipeline/pipeline.hpp"
+#include "docksight/plugin_registry.hpp"
+
+namespace docksight::cli {
+
+namespace {
+
+// Members go in reverse order: the pipeline before the registry that holds its plugins' code.
+struct ControllerLoop final {
+  std::unique_ptr<core::PluginRegistry> registry;
+  std::unique_ptr<core::Pipeline> pipeline;
+};
+
+}  // namespace
+
+core::Result<ControllerExposure> controllerExposure(const std::string& config_path, const std::string& camera_path,
+                                                    const std::string& uuv_path) {
+  core::PipelineOverrides overrides;
+  if (!config_path.empty()) overrides.config_path = config_path;
+  overrides.outputs = std::vector<std::string>{};  // nothing leaves the controller's pipeline
+  auto configuration = core::resolveConfiguration(overrides);
+  if (!configuration) return configuration.status();
+  configuration->camera_path = std::filesystem::absolute(camera_path).string();
+  configuration->uuv_path = std::filesystem::absolute(uuv_path).string();
+  configuration->parameters[std::string(core::kPipelineOwner)].insert("mode", "tracking");
+  auto loop = std::make_shared<ControllerLoop>();
+  loop->registry = core::loadInstalledPlugins();
+  auto pipeline = core::Pipeline::create(*loop->registry, configuration.value());
+  if (!pipeline) return core::Status::error("the exposure controller's pipeline: " + pipeline.error());
+  if (!pipeline.value()->sourceCapabilities().exposure_control)
+    return core::Status::error("the exposure controller's pipeline: its source (" + configuration->source +
+                               ") takes no exposure commands, so its tracker sends none");
+  ControllerExposure controller;
+  controller.initial_exposure_us =
+      pipeline.value()->valuesOf(pipeline.value()->sourceId()).getDouble("exposure_us", 10000.0);
+  loop->pipeline = std::move(pipeline).value();
+  controller.feedback = [loop](const core::Frame& frame) -> std::optional<double> {
+    loop->pipeline->process(std::make_shared<const core::Frame>(frame));
+    return loop->pipeline->takeSourceCommands().exposure_us;
+  };
+  return controller;
+}
+
+}  // namespace docksight::cli
