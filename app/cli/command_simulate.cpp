@@ -1,6 +1,7 @@
 // docksight-cli simulate --scenario docking|docking-5ma|barge|static --out DIR [--seed N]
 //                        [--frames N] [--exposure-us E] [--gain-db G] [--depth-m D]
 //                        [--camera FILE] [--uuv FILE] [--force]
+//                        [--error-budget NAME|FILE [--world-seed N]]
 #include <cmath>
 #include <cstdio>
 
@@ -9,6 +10,7 @@
 #include "commands.hpp"
 #include "docksight/config.hpp"
 #include "docksight/io/model_files.hpp"
+#include "docksight/simulator/error_budget.hpp"
 #include "docksight/simulator/simulation_run.hpp"
 #include "docksight/stop_signals.hpp"
 
@@ -42,6 +44,12 @@ int runSimulateCommand(const QStringList& arguments) {
   parser.addOption({"depth-m", "Camera depth in metres (default: the scenario's own).", "m"});
   parser.addOption({"camera", "camera.json (default: the default configuration's default_models.camera).", "file"});
   parser.addOption({"uuv", "uuv.json (default: the default configuration's default_models.uuv).", "file"});
+  parser.addOption({"error-budget",
+                    "Render a true world drawn from this error budget (none, report-2018, careful, or a budget "
+                    "file); camera.json and uuv.json stay the believed models, truth-camera.json and "
+                    "truth-uuv.json are what was rendered.",
+                    "name|file"});
+  parser.addOption({"world-seed", "Seed of the error budget's true world (default 1; independent of --seed).", "n", "1"});
   parser.process(arguments);
 
   if (!parser.isSet("out")) {
@@ -61,6 +69,16 @@ int runSimulateCommand(const QStringList& arguments) {
   options.scenario_options.frames = parser.value("frames").toULongLong(&ok);
   if (!ok) {
     std::fprintf(stderr, "simulate: --frames needs a non-negative integer, got '%s'\n", qPrintable(parser.value("frames")));
+    return 2;
+  }
+  options.world_seed = parser.value("world-seed").toULongLong(&ok);
+  if (!ok) {
+    std::fprintf(stderr, "simulate: --world-seed needs a non-negative integer, got '%s'\n",
+                 qPrintable(parser.value("world-seed")));
+    return 2;
+  }
+  if (parser.isSet("world-seed") && !parser.isSet("error-budget")) {
+    std::fputs("simulate: --world-seed needs --error-budget (without one the world is the models given)\n", stderr);
     return 2;
   }
   double exposure_us = 0.0, depth_m = 0.0;
@@ -93,6 +111,15 @@ int runSimulateCommand(const QStringList& arguments) {
   if (!uuv) {
     std::fprintf(stderr, "simulate: %s\n", uuv.error().c_str());
     return 1;
+  }
+  if (parser.isSet("error-budget")) {
+    options.error_budget_source = parser.value("error-budget").toStdString();
+    auto budget = core::loadErrorBudget(options.error_budget_source);
+    if (!budget) {
+      std::fprintf(stderr, "simulate: %s\n", budget.error().c_str());
+      return 1;
+    }
+    options.error_budget = std::move(budget).value();
   }
   core::installStopSignals();  // a stop keeps the frames written so far as a whole sequence
   auto summary = core::runSimulation(options, camera.value(), uuv.value(), [](std::size_t done, std::size_t total) {

@@ -4,6 +4,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "docksight/units.hpp"
+
 namespace docksight::core {
 
 std::string toString(PixelFormat format) {
@@ -78,6 +80,10 @@ std::optional<Eigen::Vector2d> CameraModel::project(const Eigen::Vector3d& x) co
   Eigen::Vector2d image_plane;  // air-side tangents scaled so that the paraxial C applies
   if (!refraction) {
     image_plane = {x.y() / x.x(), x.z() / x.x()};
+  } else if (refraction->isTilted()) {
+    const auto traced = tiltedPortImagePlane(x);
+    if (!traced) return std::nullopt;
+    image_plane = *traced;
   } else {
     const double n = refraction->water_index;
     const double d = refraction->port_distance_m;
@@ -124,6 +130,7 @@ std::optional<Ray> CameraModel::unproject(const Eigen::Vector2d& pixel) const {
     ray.direction = Eigen::Vector3d(1.0, image_plane.x(), image_plane.y()).normalized();
     return ray;
   }
+  if (refraction->isTilted()) return tiltedPortRay(image_plane);
   const double n = refraction->water_index;
   const double d = refraction->port_distance_m;
   const Eigen::Vector2d air = image_plane * n;  // air-side tangent components
@@ -181,6 +188,9 @@ std::optional<std::string> CameraModel::validate() const {
       why << "water index " << refraction->water_index << " is outside 1..2";
     else if (!(refraction->port_distance_m >= 0.0 && refraction->port_distance_m < 1.0))
       why << "port distance " << refraction->port_distance_m << " m is outside 0..1 m";
+    else if (!(std::abs(refraction->tilt_mu_rad) <= degToRad(kMaxPortTilt_deg) &&
+               std::abs(refraction->tilt_nu_rad) <= degToRad(kMaxPortTilt_deg)))
+      why << "port tilt must be finite and within +-" << kMaxPortTilt_deg << " deg";
   }
   if (why.tellp() == 0) return std::nullopt;
   return why.str();

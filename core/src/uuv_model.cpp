@@ -53,6 +53,9 @@ std::optional<std::string> UuvModel::validate() const {
     if (!led.position_m.allFinite()) return "LED '" + led.id + "' has a non-finite position";
     if (!led.direction.allFinite() || std::abs(led.direction.norm() - 1.0) > 1e-6)
       return "LED '" + led.id + "' direction must be a unit vector";
+    if (!(std::abs(led.apparent_centre_m_per_rad) <= kMaxApparentCentreShift_m_per_rad))
+      return "LED '" + led.id + "' apparent centre shift must be finite and within +-" +
+             std::to_string(kMaxApparentCentreShift_m_per_rad) + " m/rad";
     for (char bit : led.flash_code)
       if (bit != '0' && bit != '1') return "LED '" + led.id + "' flash code must contain only 0 and 1";
   }

@@ -16,6 +16,8 @@ namespace docksight::core {
 // camera's (its frames could not be allocated), distortion coefficients no lens has.
 inline constexpr double kMaxImagePixels = 64.0e6;
 inline constexpr double kMaxDistortionCoefficient = 100.0;
+// A port leaning further than this from the optical axis is a mounting no camera has.
+inline constexpr double kMaxPortTilt_deg = 30.0;
 
 enum class PixelFormat { Mono8 = 1, Mono16, Bgr8 };
 
@@ -30,6 +32,13 @@ struct BrownDistortion final {
 struct FlatPortRefraction final {
   double water_index = 1.33;      // n; the camera side of the port is air
   double port_distance_m = 0.0;   // lens centre to the port along the optical axis
+  // How far the port's normal leans from the optical axis towards +mu and towards +nu (a port
+  // not mounted square to the lens). The port plane still crosses the axis at port_distance_m.
+  // Zero (the usual case) keeps the axially symmetric model.
+  double tilt_mu_rad = 0.0;
+  double tilt_nu_rad = 0.0;
+
+  bool isTilted() const { return tilt_mu_rad != 0.0 || tilt_nu_rad != 0.0; }
 };
 
 struct Ray final {
@@ -72,6 +81,10 @@ class CameraModel final {
 
  private:
   Eigen::Vector2d distort(const Eigen::Vector2d& normalised) const;
+  // The tilted-port path (camera_model_tilted_port.cpp): the in-water ray of an image-plane
+  // point, and the image-plane point whose ray passes through a camera point.
+  std::optional<Ray> tiltedPortRay(const Eigen::Vector2d& image_plane) const;
+  std::optional<Eigen::Vector2d> tiltedPortImagePlane(const Eigen::Vector3d& camera_point_m) const;
   // Empty where the lens model has no inverse (beyond the fold of a strongly distorting lens:
   // the iteration does not settle on a point that distorts back to `distorted`).
   std::optional<Eigen::Vector2d> undistort(const Eigen::Vector2d& distorted) const;

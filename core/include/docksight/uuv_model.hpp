@@ -9,6 +9,9 @@
 
 namespace docksight::core {
 
+// An apparent centre moving more than this per radian of viewing angle is no LED housing.
+inline constexpr double kMaxApparentCentreShift_m_per_rad = 0.1;
+
 enum class LedColour { White = 1, Green, Blue, Red };
 
 std::string toString(LedColour colour);
@@ -21,6 +24,12 @@ struct Led final {
   std::string flash_code;  // '0'/'1' per frame, repeating; empty means always on
   // Which way the LED points in body axes (unit); the emission pattern is centred on it.
   Eigen::Vector3d direction = Eigen::Vector3d::UnitX();
+  // Where the light seems to come from moves with the viewing angle (the emitter seen through
+  // its dome and the housing's window): seen at angle theta off the LED's axis, the light's
+  // centroid lies this many metres per radian times theta from position_m, across the axis
+  // towards the camera (negative: away from it). Zero: a point at position_m. Only the
+  // renderer uses it; the solvers take the LED at position_m.
+  double apparent_centre_m_per_rad = 0.0;
 
   bool isOnInFrame(long long frame_index) const;
 };

@@ -5,6 +5,7 @@
 #include <QJsonArray>
 
 #include "docksight/io/json_file.hpp"
+#include "docksight/units.hpp"
 
 namespace docksight::core {
 
@@ -66,12 +67,19 @@ Result<CameraModel> cameraModelFromJson(const QJsonObject& json, const std::stri
   if (fields.has("refraction")) {
     if (!fields.value("refraction").isObject()) return fields.fieldError("refraction", "must be an object");
     JsonFields refraction(fields.value("refraction").toObject(), context + ": refraction");
-    if (auto s = refraction.rejectUnknownKeys({"water_index", "port_distance_m"}); !s) return s;
+    if (auto s = refraction.rejectUnknownKeys({"water_index", "port_distance_m", "port_tilt_deg"}); !s) return s;
     auto index = refraction.requiredNumber("water_index", 1.0, 2.0);
     if (!index) return index.status();
     auto distance = refraction.requiredNumber("port_distance_m", 0.0, 1.0);
     if (!distance) return distance.status();
-    camera.refraction = FlatPortRefraction{index.value(), distance.value()};
+    auto tilt = refraction.numberArray("port_tilt_deg", 2, -kMaxPortTilt_deg, kMaxPortTilt_deg, false);
+    if (!tilt) return tilt.status();
+    FlatPortRefraction port{index.value(), distance.value()};
+    if (!tilt.value().empty()) {
+      port.tilt_mu_rad = degToRad(tilt.value()[0]);
+      port.tilt_nu_rad = degToRad(tilt.value()[1]);
+    }
+    camera.refraction = port;
   }
   auto format = fields.optionalString("pixel_format", "mono8");
   if (!format) return format.status();
@@ -93,9 +101,14 @@ QJsonObject cameraModelToJson(const CameraModel& camera) {
     const auto& k = camera.distortion->k;
     json.insert("distortion", QJsonObject{{"model", "brown"}, {"k", toArray({k[0], k[1], k[2], k[3], k[4]})}});
   }
-  if (camera.refraction)
-    json.insert("refraction", QJsonObject{{"water_index", camera.refraction->water_index},
-                                          {"port_distance_m", camera.refraction->port_distance_m}});
+  if (camera.refraction) {
+    QJsonObject refraction{{"water_index", camera.refraction->water_index},
+                           {"port_distance_m", camera.refraction->port_distance_m}};
+    if (camera.refraction->isTilted())
+      refraction.insert("port_tilt_deg",
+                        toArray({radToDeg(camera.refraction->tilt_mu_rad), radToDeg(camera.refraction->tilt_nu_rad)}));
+    json.insert("refraction", refraction);
+  }
   json.insert("pixel_format", QString::fromStdString(toString(camera.pixel_format)));
   return json;
 }
@@ -128,7 +141,10 @@ Result<UuvModel> uuvModelFromJson(const QJsonObject& json, const std::string& co
     const std::string where = context + ": leds[" + std::to_string(i) + "]";
     if (!array[i].isObject()) return Status::error(where + " must be an object");
     JsonFields led_fields(array[i].toObject(), where);
-    if (auto s = led_fields.rejectUnknownKeys({"id", "position_m", "colour", "flash_code", "direction"}); !s) return s;
+    if (auto s = led_fields.rejectUnknownKeys(
+            {"id", "position_m", "colour", "flash_code", "direction", "apparent_centre_m_per_rad"});
+        !s)
+      return s;
     Led led;
     auto id = led_fields.requiredString("id");
     if (!id) return id.status();
@@ -156,6 +172,10 @@ Result<UuvModel> uuvModelFromJson(const QJsonObject& json, const std::string& co
       if (d.norm() < 1e-9) return led_fields.fieldError("direction", "must not be the zero vector");
       led.direction = d.normalized();
     }
+    auto apparent = led_fields.optionalNumber("apparent_centre_m_per_rad", 0.0, -kMaxApparentCentreShift_m_per_rad,
+                                              kMaxApparentCentreShift_m_per_rad);
+    if (!apparent) return apparent.status();
+    led.apparent_centre_m_per_rad = apparent.value();
     uuv.leds.push_back(std::move(led));
   }
   if (fields.has("hull")) {
@@ -183,6 +203,7 @@ QJsonObject uuvModelToJson(const UuvModel& uuv) {
     if (!led.flash_code.empty()) object.insert("flash_code", QString::fromStdString(led.flash_code));
     if (!led.direction.isApprox(Eigen::Vector3d::UnitX()))
       object.insert("direction", toArray({led.direction.x(), led.direction.y(), led.direction.z()}));
+    if (led.apparent_centre_m_per_rad != 0.0) object.insert("apparent_centre_m_per_rad", led.apparent_centre_m_per_rad);
     leds.append(object);
   }
   QJsonObject json{{"name", QString::fromStdString(uuv.name)},

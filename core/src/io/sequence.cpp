@@ -129,7 +129,8 @@ bool isSequenceFile(const std::string& directory, const std::string& path) {
   if (error) return false;
   if (file.parent_path() == root) {
     const std::string name = file.filename().string();
-    return name == "camera.json" || name == "uuv.json" || name == "frames.csv" || name == "truth.csv";
+    return name == "camera.json" || name == "uuv.json" || name == "frames.csv" || name == "truth.csv" ||
+           name == "truth-camera.json" || name == "truth-uuv.json" || name == "error-budget.json";
   }
   for (fs::path up = file.parent_path(); !up.empty() && up != up.root_path(); up = up.parent_path())
     if (up == root / "frames") return true;

@@ -12,6 +12,8 @@ target_sources(docksight_core PRIVATE
   scene_renderer.cpp
   sensor_model.cpp
   simulation_run.cpp
+  error_budget.cpp
+  true_world.cpp
   water_model.cpp
   scenarios/barge_scenario.cpp
   scenarios/docking_scenario.cpp

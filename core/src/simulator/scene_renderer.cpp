@@ -34,6 +34,16 @@ struct LedLight final {
   double glow_gamma_px = 1.0;
 };
 
+// Where the LED's light seems to come from (uuv_model.hpp, Led::apparent_centre_m_per_rad):
+// moved across the LED's axis towards the camera in proportion to the off-axis angle.
+Eigen::Vector3d apparentCentre_m(const Led& led, const Eigen::Vector3d& point, const Eigen::Vector3d& axis,
+                                 const Eigen::Vector3d& to_camera, double off_axis_rad) {
+  if (led.apparent_centre_m_per_rad == 0.0) return point;
+  const Eigen::Vector3d across = to_camera - to_camera.dot(axis) * axis;
+  if (!(across.norm() > 1e-12)) return point;  // seen along the axis: no side to move to
+  return point + led.apparent_centre_m_per_rad * off_axis_rad * across.normalized();
+}
+
 // Share of a pixel-integrated Gaussian falling on its centre pixel.
 double centrePixelShare(double sigma_px) {
   const double one_d = std::erf(0.5 / (std::sqrt(2.0) * sigma_px));
@@ -80,16 +90,16 @@ struct SceneRenderer::Impl final {
     LedAppearance appearance;
     const Eigen::Vector3d point = request.pose.toCamera(led.position_m);
     appearance.range_m = point.norm();
-    if (const auto pixel = camera.project(point)) {
+    const Eigen::Vector3d axis_body = led.direction.norm() > 0.0 ? led.direction.normalized() : Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d axis = request.pose.rotation() * axis_body;
+    const Eigen::Vector3d to_camera = -point.normalized();
+    appearance.off_axis_angle_rad = std::acos(std::clamp(axis.dot(to_camera), -1.0, 1.0));
+    if (const auto pixel = camera.project(apparentCentre_m(led, point, axis, to_camera, appearance.off_axis_angle_rad))) {
       appearance.in_front = true;
       appearance.pixel = *pixel;
     }
     appearance.lit = conditions.enabledOf(index) && conditions.currentOf_ma(index) > 0.0 &&
                      (!conditions.flashing || led.isOnInFrame(static_cast<long long>(request.frame_index)));
-    const Eigen::Vector3d axis_body = led.direction.norm() > 0.0 ? led.direction.normalized() : Eigen::Vector3d::UnitX();
-    const Eigen::Vector3d axis = request.pose.rotation() * axis_body;
-    const Eigen::Vector3d to_camera = -point.normalized();
-    appearance.off_axis_angle_rad = std::acos(std::clamp(axis.dot(to_camera), -1.0, 1.0));
     appearance.emitting_towards_camera = appearance.off_axis_angle_rad < 0.5 * std::numbers::pi;
     appearance.occlusion_depth_m = occlusionDepth_m(request.pose, uuv.hull, led);
     appearance.halo_fraction = edgeGlowFraction(appearance.occlusion_depth_m);

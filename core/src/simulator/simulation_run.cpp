@@ -3,8 +3,11 @@
 #include <cmath>
 #include <optional>
 
+#include "docksight/io/json_file.hpp"
+#include "docksight/io/model_files.hpp"
 #include "docksight/io/sequence.hpp"
 #include "docksight/simulator/simulator.hpp"
+#include "docksight/simulator/true_world.hpp"
 #include "sensor_model.hpp"
 
 namespace docksight::core {
@@ -22,15 +25,34 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
                          shortNumber(options.gain_db));
   auto scenario = makeScenario(options.scenario, options.scenario_options);
   if (!scenario) return scenario.status();
+  // What is rendered: the given models, or a true world drawn from the budget around them.
+  TrueWorld world{camera, uuv, {}};
+  if (options.error_budget) {
+    if (auto why = camera.validate()) return Status::error("camera model: " + *why);
+    if (auto why = uuv.validate()) return Status::error("UUV model: " + *why);
+    auto drawn = drawTrueWorld(camera, uuv, *options.error_budget, options.world_seed);
+    if (!drawn) return drawn.status();
+    world = std::move(drawn).value();
+  }
   std::optional<SceneRenderer> renderer;
   try {
-    renderer.emplace(camera, uuv);
+    renderer.emplace(world.camera, world.uuv);
   } catch (const std::exception& e) {  // e.g. no memory for a camera this large
     return Status::error(std::string("cannot set up the renderer: ") + e.what());
   }
   if (auto why = renderer->problem()) return Status::error(*why);
   auto writer = SequenceWriter::create(options.out_directory, camera, uuv, options.into_non_empty_directory);
   if (!writer) return writer.status();
+  if (options.error_budget) {
+    const std::string directory = options.out_directory + "/";
+    if (Status s = saveCameraModel(directory + kTruthCameraFile, world.camera); !s) return s;
+    if (Status s = saveUuvModel(directory + kTruthUuvFile, world.uuv); !s) return s;
+    if (Status s = writeJsonAtomically(directory + kErrorBudgetRecordFile,
+                                       trueWorldRecord(*options.error_budget, options.error_budget_source,
+                                                       options.world_seed, world, uuv));
+        !s)
+      return s;
+  }
   SimulationRunSummary summary;
 
   const std::size_t total = scenario.value()->frameCount();
@@ -38,7 +60,9 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
     const auto sample = scenario.value()->sample(index);
     if (!sample) break;
     RenderRequest request;
-    request.pose = sample->pose;
+    request.pose = options.error_budget
+                       ? vibratedPose(sample->pose, *options.error_budget, options.world_seed, index)
+                       : sample->pose;
     request.conditions = sample->conditions;
     request.gain_db = options.gain_db;
     request.seed = options.scenario_options.seed;
@@ -52,6 +76,13 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
       frame = Status::error(std::string("cannot be rendered: ") + e.what());
     }
     if (!frame) return Status::error("frame " + std::to_string(index) + ": " + frame.error());
+    if (options.error_budget && frame.value().truth) {
+      // truth.csv states the reference pose (un-vibrated, with the survey's error) beside the
+      // LED pixels where the blobs really were rendered.
+      auto stated = std::make_shared<GroundTruth>(*frame.value().truth);
+      stated->pose = referenceTruthPose(sample->pose, *options.error_budget, options.world_seed);
+      frame.value().truth = std::move(stated);
+    }
     if (Status written = writer.value()->write(frame.value()); !written) return written;
     if (progress && !progress(index + 1, total)) {
       summary.stopped = index + 1 < total;

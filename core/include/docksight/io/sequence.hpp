@@ -69,8 +69,8 @@ struct SequenceFrameInfo final {
 std::optional<PixelFormat> pixelFormatOf(const cv::Mat& image);
 
 // True when `path` is one of the files of the sequence directory `directory` (camera.json,
-// uuv.json, frames.csv, truth.csv, anything under frames/): an output that would overwrite it
-// is refused.
+// uuv.json, frames.csv, truth.csv, a simulated world's truth-camera.json, truth-uuv.json and
+// error-budget.json, anything under frames/): an output that would overwrite it is refused.
 bool isSequenceFile(const std::string& directory, const std::string& path);
 
 // frames.csv's rows (a parsed table); `context` (the file name) begins every message. Frame

@@ -1,12 +1,15 @@
 #pragma once
 // Runs a scenario through the renderer into a sequence directory (camera.json, uuv.json,
-// frames/, frames.csv, truth.csv): the work behind `docksight-cli simulate`.
+// frames/, frames.csv, truth.csv): the work behind `docksight-cli simulate`. With an error
+// budget it renders a drawn true world and writes the models the user believes.
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
 
 #include "docksight/camera_model.hpp"
+#include "docksight/simulator/error_budget.hpp"
 #include "docksight/simulator/scenario.hpp"
 #include "docksight/status.hpp"
 #include "docksight/uuv_model.hpp"
@@ -23,7 +26,18 @@ struct SimulationRunOptions final {
   double gain_db = 0.0;
   // Write into a directory that holds other files (never into an existing sequence).
   bool into_non_empty_directory = false;
+  // Render a true world drawn from this budget (true_world.hpp) while camera.json and uuv.json
+  // keep the given, believed models; the directory also gets truth-camera.json, truth-uuv.json
+  // and error-budget.json. Unset: the given models are rendered and nothing more is written.
+  std::optional<ErrorBudget> error_budget;
+  std::string error_budget_source;  // the name or path it came from, for error-budget.json
+  std::uint64_t world_seed = 1;     // the true world's draw; independent of the noise seed
 };
+
+// The files a run with an error budget writes beside the sequence.
+inline constexpr const char* kTruthCameraFile = "truth-camera.json";
+inline constexpr const char* kTruthUuvFile = "truth-uuv.json";
+inline constexpr const char* kErrorBudgetRecordFile = "error-budget.json";
 
 struct SimulationRunSummary final {
   std::size_t frames_written = 0;
