@@ -34,6 +34,7 @@ class TestCli final : public QObject {
   void processRunsWithEitherDetectorAlone();
   void pluginsJsonCarriesSchemasAndHints();
   void simulateWritesASequence();
+  void simulateWithAnErrorBudget();
   void evalScoresASequence();
   void singleFrameCarriesNothingBetweenFrames();
   void sourceShortcutsAreChecked_data();
@@ -93,6 +94,49 @@ void TestCli::simulateWritesASequence() {
   const Run bad_seed = runCli({"simulate", "--seed", "minus one", "--out", work_.filePath("x")});
   QCOMPARE(bad_seed.exit_code, 2);
   QVERIFY(bad_seed.err.contains("--seed"));
+}
+
+void TestCli::simulateWithAnErrorBudget() {
+  // The sequence holds the believed models and, beside them, what was rendered and how it was drawn.
+  const QString directory = work_.filePath("budget-seq");
+  const Run run = runCli({"simulate", "--scenario", "barge", "--frames", "4", "--error-budget", "report-2018",
+                          "--world-seed", "2", "--out", directory});
+  QVERIFY2(run.exit_code == 0, run.err.constData());
+  for (const char* name : {"camera.json", "uuv.json", "truth-camera.json", "truth-uuv.json", "error-budget.json", "truth.csv"})
+    QVERIFY2(QFile::exists(directory + "/" + name), name);
+  const auto json = [&directory](const char* name) {
+    QFile file(directory + "/" + name);
+    if (!file.open(QIODevice::ReadOnly)) return QJsonObject{};
+    return QJsonDocument::fromJson(file.readAll()).object();
+  };
+  QVERIFY(json("truth-camera.json") != json("camera.json"));
+  QVERIFY(json("truth-uuv.json") != json("uuv.json"));
+  QCOMPARE(json("error-budget.json").value("world_seed").toInteger(), 2);
+  QCOMPARE(json("error-budget.json").value("source").toString(), QStringLiteral("report-2018"));
+  // The directory is still a sequence: eval reads it.
+  const Run eval = runCli({"eval", "--input", directory});
+  QVERIFY2(eval.exit_code == 0, eval.err.constData());
+
+  // A bad budget file is refused with the field named; nothing is written.
+  const QString bad = work_.filePath("bad-budget.json");
+  QFile file(bad);
+  QVERIFY(file.open(QIODevice::WriteOnly));
+  file.write(R"({"camera": {"focal_fraction": -0.1, "principal_point_px": 0, "k1": 0, "k2": 0, "port_distance_m": 0,
+                "port_tilt_deg": 0}, "leds": {"position_mm": 0, "apparent_centre_mm_per_rad": 0},
+                "camera_vibration_deg": 0, "reference_truth": {"range_fraction": 0, "bearing_deg": 0,
+                "elevation_deg": 0, "roll_deg": 0, "pitch_deg": 0, "yaw_deg": 0}})");
+  file.close();
+  const QString refused_dir = work_.filePath("refused-seq");
+  const Run refused = runCli({"simulate", "--scenario", "static", "--frames", "2", "--error-budget", bad, "--out", refused_dir});
+  QCOMPARE(refused.exit_code, 1);
+  QVERIFY2(refused.err.contains("camera.focal_fraction: must be >= 0, got -0.1"), refused.err.constData());
+  QVERIFY(!QFile::exists(refused_dir + "/frames.csv"));
+  const Run unknown = runCli({"simulate", "--scenario", "static", "--error-budget", "sloppy", "--out", refused_dir});
+  QCOMPARE(unknown.exit_code, 1);
+  QVERIFY2(unknown.err.contains("report-2018"), unknown.err.constData());
+  const Run seed_alone = runCli({"simulate", "--scenario", "static", "--world-seed", "3", "--out", refused_dir});
+  QCOMPARE(seed_alone.exit_code, 2);
+  QVERIFY(seed_alone.err.contains("--error-budget"));
 }
 
 void TestCli::evalScoresASequence() {

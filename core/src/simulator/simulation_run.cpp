@@ -43,16 +43,6 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
   if (auto why = renderer->problem()) return Status::error(*why);
   auto writer = SequenceWriter::create(options.out_directory, camera, uuv, options.into_non_empty_directory);
   if (!writer) return writer.status();
-  if (options.error_budget) {
-    const std::string directory = options.out_directory + "/";
-    if (Status s = saveCameraModel(directory + kTruthCameraFile, world.camera); !s) return s;
-    if (Status s = saveUuvModel(directory + kTruthUuvFile, world.uuv); !s) return s;
-    if (Status s = writeJsonAtomically(directory + kErrorBudgetRecordFile,
-                                       trueWorldRecord(*options.error_budget, options.error_budget_source,
-                                                       options.world_seed, world, uuv));
-        !s)
-      return s;
-  }
   SimulationRunSummary summary;
 
   const std::size_t total = scenario.value()->frameCount();
@@ -84,10 +74,23 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
       frame.value().truth = std::move(stated);
     }
     if (Status written = writer.value()->write(frame.value()); !written) return written;
+    // truth-camera.json takes the frames' pixel format, as camera.json does.
+    if (const auto format = pixelFormatOf(frame.value().image)) world.camera.pixel_format = *format;
     if (progress && !progress(index + 1, total)) {
       summary.stopped = index + 1 < total;
       break;
     }
+  }
+  // Before frames.csv appears, so that no sequence lacks the models it was rendered with.
+  if (options.error_budget) {
+    const std::string directory = options.out_directory + "/";
+    if (Status s = saveCameraModel(directory + kTruthCameraFile, world.camera); !s) return s;
+    if (Status s = saveUuvModel(directory + kTruthUuvFile, world.uuv); !s) return s;
+    if (Status s = writeJsonAtomically(directory + kErrorBudgetRecordFile,
+                                       trueWorldRecord(*options.error_budget, options.error_budget_source,
+                                                       options.world_seed, world, uuv));
+        !s)
+      return s;
   }
   if (Status finished = writer.value()->finish(); !finished) return finished;
   summary.frames_written = writer.value()->framesWritten();
