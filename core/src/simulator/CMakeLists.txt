@@ -2,6 +2,9 @@
 target_sources(docksight_core PRIVATE
   background_clutter.cpp
   electron_image.cpp
+  exposure_motion.cpp
+  fixed_pattern.cpp
+  image_effects.cpp
   led_emission.cpp
   manual_pilot.cpp
   occlusion.cpp

@@ -1,11 +1,15 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <utility>
 
 #include "docksight/simulator/simulator.hpp"
+#include "docksight/simulator/exposure_motion.hpp"
 #include "docksight/units.hpp"
 #include "background_clutter.hpp"
 #include "electron_image.hpp"
+#include "fixed_pattern.hpp"
 #include "led_emission.hpp"
 #include "occlusion.hpp"
 #include "optics.hpp"
@@ -34,6 +38,14 @@ struct LedLight final {
   double glow_gamma_px = 1.0;
 };
 
+// Which parts of an LED's light to draw: the sharp core, and the wide parts (the lens's scatter,
+// the water's glow and the hull's reflection) that motion blur needs fewer sub-poses for.
+enum LedParts : unsigned { kCorePart = 1u, kWidePart = 2u, kAllParts = 3u };
+
+bool samePose(const Pose& a, const Pose& b) {
+  return a.position_m == b.position_m && a.roll_rad == b.roll_rad && a.pitch_rad == b.pitch_rad && a.yaw_rad == b.yaw_rad;
+}
+
 // Share of a pixel-integrated Gaussian falling on its centre pixel.
 double centrePixelShare(double sigma_px) {
   const double one_d = std::erf(0.5 / (std::sqrt(2.0) * sigma_px));
@@ -47,6 +59,9 @@ struct SceneRenderer::Impl final {
   UuvModel uuv;
   ElectronImage image;
   BackgroundClutter clutter;
+  ImageEffects effects;
+  FixedPattern fixed_pattern;
+  double corner_radius_px = 1.0;  // principal point to the farthest image corner
   // Background electrons per second per pixel, by row, for the cached conditions.
   std::vector<double> background_rate;
   double cached_depth_m = -1.0;
@@ -113,15 +128,89 @@ struct SceneRenderer::Impl final {
     light.direct_e_per_s = a.occlusion_depth_m > 0.0 ? 0.0 : rate * water.direct_fraction;
     light.glow_e_per_s = rate * water.glow_fraction * a.halo_fraction;
     const double emitter_px = camera.fx_px * kLedEmitterRadius_m / a.range_m;
-    light.core_sigma_px = std::hypot(kOpticsBlurSigma_px, emitter_px);
+    light.core_sigma_px = std::hypot(kOpticsBlurSigma_px * edgeBlurFactor(a.pixel), emitter_px);
     light.glow_gamma_px = std::max(1.0, camera.fx_px * water.glow_halfwidth_rad);
     return light;
+  }
+
+  // How much wider the lens blur is at `pixel` than on the axis (ImageEffects::edge_psf_growth).
+  double edgeBlurFactor(const Eigen::Vector2d& pixel) const {
+    if (!(effects.edge_psf_growth > 0.0)) return 1.0;
+    const double r = std::hypot(pixel.x() - camera.p0_px, pixel.y() - camera.q0_px) / corner_radius_px;
+    return 1.0 + effects.edge_psf_growth * r * r;
+  }
+
+  void updateCornerRadius() {
+    // Pixel centres are whole numbers, so the image's edges lie half a pixel beyond them.
+    const double left = camera.p0_px + 0.5, right = camera.width_px - 0.5 - camera.p0_px;
+    const double top = camera.q0_px + 0.5, bottom = camera.height_px - 0.5 - camera.q0_px;
+    corner_radius_px = std::max(1.0, std::hypot(std::max(std::abs(left), std::abs(right)),
+                                                std::max(std::abs(top), std::abs(bottom))));
+  }
+
+  // Draws LED `index` as seen at `at` (its pose and conditions) over `exposure_s` seconds.
+  void drawLed(std::size_t index, const RenderRequest& at, double exposure_s, unsigned parts) {
+    const LedLight light = lightOf(index, at);
+    const Eigen::Vector2d& pixel = light.appearance.pixel;
+    const double direct_e = light.direct_e_per_s * exposure_s;
+    if ((parts & kCorePart) != 0u)
+      addIntegratedGaussian(image, pixel, light.core_sigma_px, direct_e * (1.0 - kLensScatterFraction));
+    if ((parts & kWidePart) == 0u) return;
+    addMoffat(image, pixel, kLensScatterGamma_px, direct_e * kLensScatterFraction);
+    addMoffat(image, pixel, light.glow_gamma_px, light.glow_e_per_s * exposure_s);
+
+    // Reflection on the hull beside a fin LED at short range.
+    const SceneConditions& conditions = at.conditions;
+    const Led& led = uuv.leds[index];
+    const double off_axis_m = std::hypot(led.position_m.y(), led.position_m.z());
+    if (conditions.hull_reflections && light.appearance.lit && light.appearance.in_front &&
+        light.appearance.range_m < kHullReflectionMaxRange_m && off_axis_m > uuv.hull.radius_m) {
+      const Eigen::Vector3d normal(0.0, led.position_m.y() / off_axis_m, led.position_m.z() / off_axis_m);
+      const Eigen::Vector3d spot = Eigen::Vector3d(led.position_m.x(), 0.0, 0.0) + uuv.hull.radius_m * normal;
+      const Eigen::Vector3d camera_body = at.pose.rotation().transpose() * (-at.pose.position_m);
+      if (normal.dot(camera_body - spot) > 0.0) {
+        const Eigen::Vector3d spot_camera = at.pose.toCamera(spot);
+        if (const auto spot_px = camera.project(spot_camera)) {
+          const double radius_px = std::max(0.7, camera.fx_px * kHullReflectionRadius_m / spot_camera.norm());
+          const double total_e = kHullReflectionFraction * (light.direct_e_per_s + light.glow_e_per_s) * exposure_s;
+          addGaussianBlob(image, *spot_px, radius_px, total_e / (std::numbers::pi * radius_px * radius_px));
+        }
+      }
+    }
+  }
+
+  // LED `index` moving from request.pose to `end_pose` during the exposure: the exposure split
+  // among sub-poses at the middle of equal time slices, close enough that the core's images
+  // overlap into a streak (ImageEffects::kMotionBlurStep_px of travel apart); the wide parts
+  // need fewer.
+  void drawMovingLed(std::size_t index, const RenderRequest& request, const Pose& end_pose, double exposure_s) {
+    RenderRequest at = request;
+    const auto pixelAt = [&](double fraction) -> std::optional<Eigen::Vector2d> {
+      return camera.project(interpolatePose(request.pose, end_pose, fraction).toCamera(uuv.leds[index].position_m));
+    };
+    const std::optional<Eigen::Vector2d> first = pixelAt(0.0), middle = pixelAt(0.5), last = pixelAt(1.0);
+    double travel_px = std::numeric_limits<double>::infinity();  // leaving the view: as fine as allowed
+    if (first && middle && last) travel_px = (*middle - *first).norm() + (*last - *middle).norm();
+    const auto stepsFor = [&](double step_px) {
+      const double steps = std::ceil(travel_px / step_px);
+      return std::isfinite(steps) ? std::clamp(static_cast<int>(steps), 1, ImageEffects::kMaxMotionBlurSteps)
+                                  : ImageEffects::kMaxMotionBlurSteps;
+    };
+    const int core_steps = stepsFor(ImageEffects::kMotionBlurStep_px);
+    const int wide_steps = std::min(core_steps, stepsFor(std::max(ImageEffects::kMotionBlurStep_px, 0.5 * kLensScatterGamma_px)));
+    for (const auto& [steps, parts] : {std::pair{core_steps, kCorePart}, std::pair{wide_steps, kWidePart}}) {
+      for (int k = 0; k < steps; ++k) {
+        at.pose = interpolatePose(request.pose, end_pose, (k + 0.5) / steps);
+        drawLed(index, at, exposure_s / steps, parts);
+      }
+    }
   }
 
   std::optional<std::string> requestProblem(const RenderRequest& request) const {
     if (auto why = camera.validate()) return "camera model: " + *why;
     if (auto why = uuv.validate()) return "UUV model: " + *why;
     if (!request.pose.isFinite()) return std::string("pose is not finite");
+    if (request.end_pose && !request.end_pose->isFinite()) return std::string("end pose is not finite");
     if (auto why = request.conditions.validate(uuv.leds.size())) return "scene conditions: " + *why;
     if (!std::isfinite(request.exposure_us) || request.exposure_us < kMinExposure_us ||
         request.exposure_us > kMaxExposure_us) {
@@ -137,6 +226,7 @@ struct SceneRenderer::Impl final {
 SceneRenderer::SceneRenderer(CameraModel camera, UuvModel uuv) : impl_(std::make_unique<Impl>()) {
   impl_->camera = std::move(camera);
   impl_->uuv = std::move(uuv);
+  impl_->updateCornerRadius();
 }
 
 SceneRenderer::~SceneRenderer() = default;
@@ -145,6 +235,34 @@ SceneRenderer& SceneRenderer::operator=(SceneRenderer&&) noexcept = default;
 
 const CameraModel& SceneRenderer::camera() const { return impl_->camera; }
 const UuvModel& SceneRenderer::uuv() const { return impl_->uuv; }
+
+const ImageEffects& SceneRenderer::imageEffects() const { return impl_->effects; }
+
+Status SceneRenderer::setImageEffects(const ImageEffects& effects) {
+  if (auto why = effects.validate()) return Status::error("simulator: image effects: " + *why);
+  simulator::FixedPatternSpec spec;
+  if (effects.fixedPatterns()) {
+    spec.width_px = impl_->camera.width_px;
+    spec.height_px = impl_->camera.height_px;
+    spec.prnu_fraction = effects.prnu_fraction;
+    spec.dsnu_e = effects.dsnu_e;
+    spec.hot_pixel_fraction = effects.hot_pixel_fraction;
+    spec.hot_pixel_dark_current_e_per_s = effects.hot_pixel_dark_current_e_per_s;
+    spec.camera_seed = effects.camera_seed;
+  }
+  // Drawn once per camera: a change of motion blur or edge blur alone keeps the patterns.
+  if (!(spec == impl_->fixed_pattern.spec())) {
+    try {
+      impl_->fixed_pattern.build(spec);
+    } catch (const std::exception& e) {  // e.g. no memory for a pattern this large
+      impl_->fixed_pattern.build(simulator::FixedPatternSpec{});
+      impl_->effects = ImageEffects{};
+      return Status::error(std::string("simulator: image effects: cannot build the fixed patterns: ") + e.what());
+    }
+  }
+  impl_->effects = effects;
+  return Status::ok();
+}
 
 std::optional<std::string> SceneRenderer::problem() const {
   if (auto why = impl_->camera.validate()) return "camera model: " + *why;
@@ -218,30 +336,12 @@ Result<Frame> SceneRenderer::render(const RenderRequest& request) {
   for (std::size_t y = 0; y < rates.size(); ++y) base[y] = static_cast<float>(rates[y] * exposure_s);
 
   // LEDs: the sharp core with the lens's scatter around it, and the water's forward-scatter glow.
+  const bool moving = impl_->effects.motion_blur && request.end_pose && !samePose(*request.end_pose, request.pose);
   for (std::size_t i = 0; i < impl_->uuv.leds.size(); ++i) {
-    const LedLight light = impl_->lightOf(i, request);
-    const Eigen::Vector2d& pixel = light.appearance.pixel;
-    const double direct_e = light.direct_e_per_s * exposure_s;
-    addIntegratedGaussian(image, pixel, light.core_sigma_px, direct_e * (1.0 - kLensScatterFraction));
-    addMoffat(image, pixel, kLensScatterGamma_px, direct_e * kLensScatterFraction);
-    addMoffat(image, pixel, light.glow_gamma_px, light.glow_e_per_s * exposure_s);
-
-    // Reflection on the hull beside a fin LED at short range.
-    const Led& led = impl_->uuv.leds[i];
-    const double off_axis_m = std::hypot(led.position_m.y(), led.position_m.z());
-    if (conditions.hull_reflections && light.appearance.lit && light.appearance.in_front &&
-        light.appearance.range_m < kHullReflectionMaxRange_m && off_axis_m > impl_->uuv.hull.radius_m) {
-      const Eigen::Vector3d normal(0.0, led.position_m.y() / off_axis_m, led.position_m.z() / off_axis_m);
-      const Eigen::Vector3d spot = Eigen::Vector3d(led.position_m.x(), 0.0, 0.0) + impl_->uuv.hull.radius_m * normal;
-      const Eigen::Vector3d camera_body = request.pose.rotation().transpose() * (-request.pose.position_m);
-      if (normal.dot(camera_body - spot) > 0.0) {
-        const Eigen::Vector3d spot_camera = request.pose.toCamera(spot);
-        if (const auto spot_px = camera.project(spot_camera)) {
-          const double radius_px = std::max(0.7, camera.fx_px * kHullReflectionRadius_m / spot_camera.norm());
-          const double total_e = kHullReflectionFraction * (light.direct_e_per_s + light.glow_e_per_s) * exposure_s;
-          addGaussianBlob(image, *spot_px, radius_px, total_e / (std::numbers::pi * radius_px * radius_px));
-        }
-      }
+    if (moving) {
+      impl_->drawMovingLed(i, request, *request.end_pose, exposure_s);
+    } else {
+      impl_->drawLed(i, request, exposure_s, kAllParts);
     }
   }
 
@@ -271,6 +371,7 @@ Result<Frame> SceneRenderer::render(const RenderRequest& request) {
                            streamSeed(request.seed, 0, kClutterStream), camera.fx_px * kClutterDrift_rad_per_s * t_s);
     readout.clutter = &impl_->clutter;
   }
+  readout.fixed_pattern = &impl_->fixed_pattern;
 
   Frame frame;
   frame.image = readOut(image, readout);

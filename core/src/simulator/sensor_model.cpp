@@ -106,10 +106,34 @@ cv::Mat readOut(const ElectronImage& image, const SensorReadout& readout) {
   const bool clutter = readout.clutter != nullptr && readout.clutter->enabled();
   std::vector<float> scratch;
   const std::vector<float>& base = image.rowBase();
+  const FixedPattern* pattern =
+      readout.fixed_pattern != nullptr && !readout.fixed_pattern->empty() ? readout.fixed_pattern : nullptr;
+  std::vector<float> fixed_e;  // the pattern's offset and hot pixels' charge of one row
+  if (pattern) fixed_e.resize(static_cast<std::size_t>(width));
+  const auto exposure_s = static_cast<float>(readout.exposure_s);
   for (int y = 0; y < height; ++y) {
     const float background = base[static_cast<std::size_t>(y)];
     if (clutter) readout.clutter->rowFactors(y, factors.data());
-    if (!image.rowTouched(y)) {
+    if (pattern) {
+      // Every pixel differs from its neighbours, so every row takes the per-pixel path.
+      const float* gains = pattern->gainRow(y);
+      const float* offsets = pattern->offsetRow_e(y);
+      if (offsets) {
+        std::copy(offsets, offsets + width, fixed_e.begin());
+      } else {
+        std::fill(fixed_e.begin(), fixed_e.end(), 0.0f);
+      }
+      for (const HotPixel& hot : pattern->hotPixelsOfRow(y))
+        fixed_e[static_cast<std::size_t>(hot.column)] += hot.dark_current_e_per_s * exposure_s;
+      const float* added = image.rowTouched(y) ? image.addedRow(y) : nullptr;
+      for (int x = 0; x < width; ++x) {
+        float photo = background * factors[static_cast<std::size_t>(x)] + (added ? added[x] : 0.0f);
+        if (gains) photo *= gains[x];
+        const float e = std::max(std::min(photo + fixed_e[static_cast<std::size_t>(x)], full), 0.0f) + dark;
+        const float sigma = std::sqrt(e + read2) * noise_on;
+        row[static_cast<std::size_t>(x)] = (e + sigma * normal.next()) * gain;
+      }
+    } else if (!image.rowTouched(y)) {
       // Background only: the row's noise level serves every pixel (clutter changes it by a
       // few percent at most).
       const float e_row = std::min(background, full) + dark;

@@ -9,6 +9,7 @@
 
 #include "background_clutter.hpp"
 #include "electron_image.hpp"
+#include "fixed_pattern.hpp"
 
 namespace docksight::core::simulator {
 
@@ -34,6 +35,9 @@ struct SensorReadout final {
   bool analogue_interlaced = false;
   std::uint64_t noise_seed = 1;
   const BackgroundClutter* clutter = nullptr;  // multiplies the background when set
+  // The sensor's per-pixel gain, offset and hot pixels, applied to the charge before the
+  // noise; nullptr or empty: a uniform sensor.
+  const FixedPattern* fixed_pattern = nullptr;
 };
 
 // Digital numbers per electron at this gain and bit depth (full well = full scale at 0 dB).

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "docksight/io/sequence.hpp"
+#include "docksight/simulator/exposure_motion.hpp"
 #include "docksight/simulator/simulator.hpp"
 #include "sensor_model.hpp"
 
@@ -29,6 +30,7 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
     return Status::error(std::string("cannot set up the renderer: ") + e.what());
   }
   if (auto why = renderer->problem()) return Status::error(*why);
+  if (Status effects = renderer->setImageEffects(options.image_effects); !effects) return effects;
   auto writer = SequenceWriter::create(options.out_directory, camera, uuv, options.into_non_empty_directory);
   if (!writer) return writer.status();
   SimulationRunSummary summary;
@@ -47,6 +49,8 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
     Result<Frame> frame = Status::error("no frame");
     try {
       request.exposure_us = options.exposure_us ? std::round(*options.exposure_us) : renderer->autoExposure_us(request);
+      if (options.image_effects.motion_blur)
+        request.end_pose = exposureEndPose(*scenario.value(), index, request.exposure_us);
       frame = renderer->render(request);
     } catch (const std::exception& e) {
       frame = Status::error(std::string("cannot be rendered: ") + e.what());

@@ -67,6 +67,9 @@ class Scenario {
   // Empty past the end (frame_index >= frameCount()).
   virtual std::optional<ScenarioSample> sample(std::size_t frame_index) const = 0;
   virtual std::size_t frameCount() const = 0;
+  // True when the UUV moves continuously from one sample to the next (motion blur follows
+  // it); false when the samples are still poses, one after another (a test matrix).
+  virtual bool movesBetweenSamples() const { return false; }
 };
 
 // "docking", "docking-5ma", "barge" or "static"; unknown names and bad options fail with the

@@ -8,6 +8,7 @@
 
 #include "docksight/camera_model.hpp"
 #include "docksight/simulator/scenario.hpp"
+#include "docksight/simulator/simulator.hpp"
 #include "docksight/status.hpp"
 #include "docksight/uuv_model.hpp"
 
@@ -23,6 +24,10 @@ struct SimulationRunOptions final {
   double gain_db = 0.0;
   // Write into a directory that holds other files (never into an existing sequence).
   bool into_non_empty_directory = false;
+  // Motion blur, fixed-pattern noise, hot pixels, edge blur (all off: the ideal camera). With
+  // motion blur each frame's exposure ends at the pose interpolated toward the next sample
+  // (exposureEndPose).
+  ImageEffects image_effects;
 };
 
 struct SimulationRunSummary final {

@@ -2,7 +2,7 @@
 // SceneRenderer: renders what the docking camera sees of the UUV's LEDs underwater, with the
 // ground truth attached. The physical model (LED emission, Beer-Lambert attenuation, forward
 // scatter, ambient light with depth, hull occlusion, sensor noise and saturation) is described
-// in core/src/simulator/README-simulator.md with every constant.
+// in README.md (The simulator) with every constant.
 //
 // Typical use (a detector or tracker test):
 //
@@ -18,6 +18,8 @@
 // it is cheap to call repeatedly; it is not thread-safe (use one per thread).
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "docksight/camera_model.hpp"
@@ -38,6 +40,45 @@ struct RenderRequest final {
   std::uint64_t seed = 1;             // noise stream; combined with frame_index
   std::uint64_t frame_index = 0;      // frame number: noise, flashing and Frame::sequence
   std::int64_t timestamp_ns = 0;      // stamped on the frame; moves the distractors
+  // Pose at the end of the exposure (`pose` is at its start and is the frame's truth). Used
+  // only with ImageEffects::motion_blur; unset: the UUV is still during the exposure.
+  std::optional<Pose> end_pose;
+};
+
+// What real footage has that the ideal camera does not. All off by default, and off they
+// leave every frame exactly as without them. The model and its constants: README, "The
+// simulator", Image effects.
+struct ImageEffects final {
+  // The pose integrated over the exposure (RenderRequest::end_pose): sub-poses at most
+  // kMotionBlurStep_px of LED travel apart, at most kMaxMotionBlurSteps.
+  bool motion_blur = false;
+  // Fixed-pattern noise, drawn once from camera_seed and the same in every frame: per-pixel
+  // gain (photo-response non-uniformity, RMS fraction) and offset (dark-signal
+  // non-uniformity, RMS electrons, zero mean).
+  double prnu_fraction = 0.0;
+  double dsnu_e = 0.0;
+  // Share of the pixels with a large dark current, at positions fixed by camera_seed; each
+  // one's current is drawn once, uniformly within +-50 % of hot_pixel_dark_current_e_per_s.
+  double hot_pixel_fraction = 0.0;
+  double hot_pixel_dark_current_e_per_s = 2000.0;
+  // The lens blur widens toward the field edge: sigma(r) = sigma0 (1 + g (r / r_corner)^2),
+  // r the distance from the principal point, r_corner that of the farthest image corner.
+  double edge_psf_growth = 0.0;
+  // One seed, one camera: another seed is another sensor's fixed patterns.
+  std::uint64_t camera_seed = 1;
+
+  static constexpr double kMotionBlurStep_px = 0.5;
+  static constexpr int kMaxMotionBlurSteps = 64;
+  static constexpr double kMaxPrnu_fraction = 0.5;
+  static constexpr double kMaxDsnu_e = 1000.0;
+  static constexpr double kMaxHotPixel_fraction = 0.05;
+  static constexpr double kMaxHotPixelDarkCurrent_e_per_s = 1.0e7;
+  static constexpr double kMaxEdgePsfGrowth = 20.0;
+
+  bool fixedPatterns() const { return prnu_fraction > 0.0 || dsnu_e > 0.0 || hot_pixel_fraction > 0.0; }
+  // Empty when every value is in range, otherwise which one is not and why.
+  std::optional<std::string> validate() const;
+  bool operator==(const ImageEffects&) const = default;
 };
 
 // How one LED appears in a frame (the renderer's own account, for tests and diagnostics).
@@ -63,6 +104,12 @@ class SceneRenderer final {
 
   // Empty when the camera, UUV model are usable, otherwise why not.
   std::optional<std::string> problem() const;
+
+  // Sets the image effects for the frames that follow and builds the camera's fixed patterns
+  // (once per camera seed and size, not per frame). Out-of-range values are refused and the
+  // previous effects kept.
+  Status setImageEffects(const ImageEffects& effects);
+  const ImageEffects& imageEffects() const;
 
   // One frame with Frame::truth set. Fails with a message on a bad camera/UUV model, a bad
   // pose, bad conditions or a non-positive exposure.

@@ -26,6 +26,7 @@ class DockingScenario final : public Scenario {
   std::string name() const override { return name_; }
   std::optional<ScenarioSample> sample(std::size_t frame_index) const override;
   std::size_t frameCount() const override { return frames_; }
+  bool movesBetweenSamples() const override { return true; }
 
  private:
   std::string name_;
