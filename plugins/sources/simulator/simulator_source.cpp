@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "docksight/io/model_files.hpp"
+#include "docksight/simulator/exposure_motion.hpp"
 #include "plugin_metadata.hpp"
 
 namespace docksight::plugins::simulator {
@@ -49,6 +50,14 @@ const core::ParameterBinder<SimulatorSettings>& simulatorParameterBinder() {
                                                 {"current_drift_mps", &S::current_drift_mps},
                                                 {"sun_glare", &S::sun_glare},
                                                 {"flashing", &S::flashing},
+                                                {"motion_blur", &S::motion_blur},
+                                                {"prnu_fraction", &S::prnu_fraction},
+                                                {"dsnu_e", &S::dsnu_e},
+                                                {"hot_pixel_fraction", &S::hot_pixel_fraction},
+                                                {"hot_pixel_dark_current_e_per_s", &S::hot_pixel_dark_current_e_per_s},
+                                                {"edge_psf_growth", &S::edge_psf_growth},
+                                                {"camera_seed", &S::camera_seed},
+                                                {"exposure_latency_frames", &S::exposure_latency_frames},
                                                 {"exposure_us", &S::exposure_us},
                                                 {"gain_db", &S::gain_db},
                                                 {"camera", &S::camera},
@@ -65,6 +74,20 @@ void SimulatorSource::applyInitialExposure() {
   exposure_us_ = std::clamp(std::round(settings_.exposure_us), core::SceneRenderer::kMinExposure_us,
                             core::SceneRenderer::kMaxExposure_us);
   gain_db_ = std::clamp(settings_.gain_db, 0.0, kMaxGain_db);
+  applied_exposure_us_ = exposure_us_;
+  pending_exposures_.clear();
+}
+
+core::ImageEffects SimulatorSource::imageEffects() const {
+  core::ImageEffects effects;
+  effects.motion_blur = settings_.motion_blur;
+  effects.prnu_fraction = settings_.prnu_fraction;
+  effects.dsnu_e = settings_.dsnu_e;
+  effects.hot_pixel_fraction = settings_.hot_pixel_fraction;
+  effects.hot_pixel_dark_current_e_per_s = settings_.hot_pixel_dark_current_e_per_s;
+  effects.edge_psf_growth = settings_.edge_psf_growth;
+  effects.camera_seed = static_cast<std::uint64_t>(settings_.camera_seed);
+  return effects;
 }
 
 core::ScenarioOptions SimulatorSource::scenarioOptions() const {
@@ -128,8 +151,13 @@ Status SimulatorSource::configure(const core::ParameterSet& parameters) {
   // beginning; the manual run keeps the UUV where the operator flew it unless its start range
   // or the scenario changed.
   const bool restart_manual = settings_.scenario != previous.scenario || settings_.start_range_m != previous.start_range_m;
+  if (Status effects = renderer_->setImageEffects(imageEffects()); !effects) {
+    settings_ = previous;
+    return effects;
+  }
   if (auto prepared = prepareScenario(restart_manual); !prepared) {
     settings_ = previous;
+    (void)renderer_->setImageEffects(imageEffects());  // the previous effects, valid before
     return prepared;
   }
   if (settings_.scenario != previous.scenario) next_index_ = 0;
@@ -192,6 +220,7 @@ Status SimulatorSource::open() {
     return Status::error(std::string("simulator: cannot set up the renderer: ") + e.what());
   }
   if (auto why = renderer->problem()) return Status::error("simulator: " + *why);
+  if (Status effects = renderer->setImageEffects(imageEffects()); !effects) return effects;
   if (auto prepared = prepareScenario(true); !prepared) return prepared;
   camera_ = camera;
   uuv_ = uuv;
@@ -199,6 +228,8 @@ Status SimulatorSource::open() {
   next_index_ = 0;
   sequence_ = 0;
   loop_offset_ns_ = 0;
+  applied_exposure_us_ = exposure_us_;  // the camera starts with the last setting
+  pending_exposures_.clear();
   open_ = true;
   last_timestamp_ns_.reset();
   if (manual())
@@ -237,16 +268,17 @@ Result<core::FramePtr> SimulatorSource::grab() {
   core::RenderRequest request;
   request.pose = sample->pose;
   request.conditions = sample->conditions;
-  request.exposure_us = exposure_us_;
+  request.exposure_us = exposureForNextFrame();
   request.gain_db = gain_db_;
   request.seed = static_cast<std::uint64_t>(settings_.seed);
   request.frame_index = sequence_;
   request.timestamp_ns = sample->timestamp_ns;
+  if (settings_.motion_blur) request.end_pose = exposureEndPose(request.exposure_us);
 
   if (settings_.real_time) {
     // A camera delivers a frame per frame period, or per exposure when that is longer.
     std::this_thread::sleep_until(next_due_);
-    const double period_s = std::max(1.0 / frame_rate_hz, exposure_us_ * 1e-6);
+    const double period_s = std::max(1.0 / frame_rate_hz, request.exposure_us * 1e-6);
     next_due_ = std::max(next_due_, std::chrono::steady_clock::now() - std::chrono::seconds(1)) +
                 std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(period_s));
   }
@@ -289,6 +321,25 @@ Result<core::ScenarioSample> SimulatorSource::nextSample(std::int64_t frame_peri
   return std::move(sample).value();
 }
 
+double SimulatorSource::exposureForNextFrame() {
+  while (!pending_exposures_.empty() && pending_exposures_.front().first <= sequence_) {
+    applied_exposure_us_ = pending_exposures_.front().second;
+    pending_exposures_.pop_front();
+  }
+  return applied_exposure_us_;
+}
+
+std::optional<core::Pose> SimulatorSource::exposureEndPose(double exposure_us) const {
+  if (manual()) {
+    // The operator's rates hold during the exposure: fly a copy of the pilot ahead.
+    core::ManualPilot ahead = pilot_;
+    ahead.advance(exposure_us * 1e-6);
+    return ahead.pose();
+  }
+  if (!scenario_ || next_index_ == 0) return std::nullopt;
+  return core::exposureEndPose(*scenario_, next_index_ - 1, exposure_us);
+}
+
 core::SourceCapabilities SimulatorSource::capabilities() const {
   core::SourceCapabilities caps;
   caps.live = settings_.real_time;
@@ -308,6 +359,13 @@ Status SimulatorSource::setExposure(double exposure_us) {
   // Like a camera: clamp to the limits and quantise to the exposure step; read back the result.
   exposure_us_ = std::clamp(std::round(exposure_us / kExposureStep_us) * kExposureStep_us,
                             core::SceneRenderer::kMinExposure_us, core::SceneRenderer::kMaxExposure_us);
+  // A camera applies a new exposure to a frame whose integration has not begun: the next
+  // frame, or one or two later when the command waits for frames already under way.
+  const std::uint64_t first_frame = sequence_ + static_cast<std::uint64_t>(settings_.exposure_latency_frames);
+  // A later command for the same frame replaces the earlier one (also when the latency was just
+  // shortened: the newest command wins).
+  while (!pending_exposures_.empty() && pending_exposures_.back().first >= first_frame) pending_exposures_.pop_back();
+  pending_exposures_.emplace_back(first_frame, exposure_us_);
   return Status::ok();
 }
 

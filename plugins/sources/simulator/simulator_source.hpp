@@ -2,8 +2,11 @@
 // The simulator as a FrameSource: a scenario's poses and conditions rendered by SceneRenderer,
 // with the exposure and gain the host commands applied to the following frames.
 #include <chrono>
+#include <cstdint>
+#include <deque>
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include <string>
 
@@ -40,6 +43,14 @@ struct SimulatorSettings final {
   double current_drift_mps{};
   bool sun_glare{};
   bool flashing{};
+  bool motion_blur{};
+  double prnu_fraction{};
+  double dsnu_e{};
+  double hot_pixel_fraction{};
+  double hot_pixel_dark_current_e_per_s{};
+  double edge_psf_growth{};
+  std::int64_t camera_seed{};
+  int exposure_latency_frames{};
   double exposure_us{};
   double gain_db{};
   std::string camera;
@@ -60,6 +71,9 @@ class SimulatorSource final : public core::FrameSource {
   core::Result<core::FramePtr> grab() override;
 
   core::SourceCapabilities capabilities() const override;
+  // The command takes effect exposure_latency_frames frames later; exposureUs() reads back the
+  // last command at once (as a camera's register does), each frame carries what it was exposed
+  // with.
   core::Status setExposure(double exposure_us) override;
   double exposureUs() const override { return exposure_us_; }
   core::Status setGain(double gain_db) override;
@@ -80,6 +94,11 @@ class SimulatorSource final : public core::FrameSource {
   core::Status prepareScenario(bool restart_manual);
   core::Result<core::SceneConditions> manualConditions() const;
   core::PilotRates pilotRates() const;
+  core::ImageEffects imageEffects() const;
+  // The exposure of the frame about to be rendered: the latest command whose latency is over.
+  double exposureForNextFrame();
+  // Where the UUV is when the exposure of the sample just taken ends (motion blur).
+  std::optional<core::Pose> exposureEndPose(double exposure_us) const;
   // The next frame's pose, conditions and timestamp, or end of stream.
   core::Result<core::ScenarioSample> nextSample(std::int64_t frame_period_ns);
 
@@ -98,7 +117,9 @@ class SimulatorSource final : public core::FrameSource {
   std::size_t next_index_ = 0;
   std::uint64_t sequence_ = 0;
   std::int64_t loop_offset_ns_ = 0;
-  double exposure_us_{};
+  double exposure_us_{};          // the last command, as the camera quantised it
+  double applied_exposure_us_{};  // what the frames are exposed with
+  std::deque<std::pair<std::uint64_t, double>> pending_exposures_;  // (first frame, exposure)
   double gain_db_{};
   std::chrono::steady_clock::time_point next_due_;
 };

@@ -4,13 +4,14 @@ target_link_libraries(docksight_simulator_test_support PUBLIC docksight::core)
 docksight_set_warnings(docksight_simulator_test_support)
 
 docksight_add_qtest(tst_scene_renderer SOURCES tst_scene_renderer.cpp simulator_test_support.hpp)
-docksight_add_qtest(tst_image_effects SOURCES tst_image_effects.cpp simulator_test_support.hpp)
+docksight_add_qtest(tst_image_effects SOURCES tst_image_effects.cpp simulator_test_support.hpp
+  LIBRARIES docksight_simulator_test_support)
 docksight_add_qtest(tst_scenario SOURCES tst_scenario.cpp)
 docksight_add_qtest(tst_manual_pilot SOURCES tst_manual_pilot.cpp)
 docksight_add_qtest(tst_simulator_calibration SOURCES tst_simulator_calibration.cpp simulator_test_support.hpp
   LIBRARIES docksight_simulator_test_support)
 docksight_add_qtest(tst_simulation_run SOURCES tst_simulation_run.cpp simulator_test_support.hpp)
 if(TARGET docksight_source_simulator)
-  docksight_add_qtest(tst_simulator_source SOURCES tst_simulator_source.cpp)
+  docksight_add_qtest(tst_simulator_source SOURCES tst_simulator_source.cpp LIBRARIES docksight_simulator_test_support)
   add_dependencies(tst_simulator_source docksight_source_simulator)
 endif()

@@ -56,6 +56,28 @@ RingStats ringStats(const cv::Mat& image, const Eigen::Vector2d& ring_centre, do
 
 }  // namespace
 
+BlobMoments blobMoments(const cv::Mat& image, const Eigen::Vector2d& centre, int half, double background) {
+  const cv::Rect box = cv::Rect(static_cast<int>(std::lround(centre.x())) - half, static_cast<int>(std::lround(centre.y())) - half,
+                                2 * half + 1, 2 * half + 1) &
+                       cv::Rect(0, 0, image.cols, image.rows);
+  BlobMoments m;
+  for (int y = box.y; y < box.y + box.height; ++y)
+    for (int x = box.x; x < box.x + box.width; ++x) {
+      const double v = pixelAt(image, x, y) - background;
+      m.total += v;
+      m.centroid += v * Eigen::Vector2d(x, y);
+    }
+  if (!(m.total > 0.0)) return m;
+  m.centroid /= m.total;
+  for (int y = box.y; y < box.y + box.height; ++y)
+    for (int x = box.x; x < box.x + box.width; ++x) {
+      const Eigen::Vector2d d = Eigen::Vector2d(x, y) - m.centroid;
+      m.covariance += (pixelAt(image, x, y) - background) * d * d.transpose();
+    }
+  m.covariance /= m.total;
+  return m;
+}
+
 double standOut(const cv::Mat& image, const Eigen::Vector2d& pixel, const Eigen::Vector2d& ring_centre,
                 double inner_px, double outer_px) {
   const RingStats ring = ringStats(image, ring_centre, inner_px, outer_px);

@@ -19,6 +19,15 @@ double standOut(const cv::Mat& image, const Eigen::Vector2d& pixel, const Eigen:
 // The smallest stand-out of the visible LEDs, against a ring outside the whole LED cluster.
 double weakestLedStandOut(const core::Frame& frame);
 
+// Intensity-weighted centroid and covariance (px, px^2) of a blob: the pixels of the
+// (2 half + 1)^2 window around `centre`, less `background`.
+struct BlobMoments final {
+  double total = 0.0;
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
+};
+BlobMoments blobMoments(const cv::Mat& image, const Eigen::Vector2d& centre, int half, double background = 0.0);
+
 // Exposures 1 us .. 2 s in factors of sqrt(2).
 std::vector<double> exposureLadder_us();
 

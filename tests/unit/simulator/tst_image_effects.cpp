@@ -13,6 +13,7 @@
 #include "docksight/simulator/exposure_motion.hpp"
 #include "docksight/simulator/scenario.hpp"
 #include "docksight/simulator/simulator.hpp"
+#include "rendered_measures.hpp"
 #include "simulator_test_support.hpp"
 
 using namespace docksight;
@@ -20,35 +21,10 @@ using namespace docksight::core;
 
 namespace {
 
-// Intensity-weighted centroid and covariance of the pixels in a window (background zero).
-struct BlobMoments final {
-  double total = 0.0;
-  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
-};
+using simtest::BlobMoments;
 
 BlobMoments momentsAround(const cv::Mat& image, const Eigen::Vector2d& centre, int half) {
-  cv::Mat values;
-  image.convertTo(values, CV_64F);
-  const cv::Rect box = cv::Rect(static_cast<int>(std::lround(centre.x())) - half, static_cast<int>(std::lround(centre.y())) - half,
-                                2 * half + 1, 2 * half + 1) &
-                       cv::Rect(0, 0, image.cols, image.rows);
-  BlobMoments m;
-  for (int y = box.y; y < box.y + box.height; ++y)
-    for (int x = box.x; x < box.x + box.width; ++x) {
-      const double v = values.at<double>(y, x);
-      m.total += v;
-      m.centroid += v * Eigen::Vector2d(x, y);
-    }
-  if (!(m.total > 0.0)) return m;
-  m.centroid /= m.total;
-  for (int y = box.y; y < box.y + box.height; ++y)
-    for (int x = box.x; x < box.x + box.width; ++x) {
-      const Eigen::Vector2d d = Eigen::Vector2d(x, y) - m.centroid;
-      m.covariance += values.at<double>(y, x) * d * d.transpose();
-    }
-  m.covariance /= m.total;
-  return m;
+  return simtest::blobMoments(image, centre, half);
 }
 
 // Only the nose LED, at night (no background), no noise, 16 bits: the blob is the LED's light.

@@ -3,6 +3,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <opencv2/core.hpp>
+
 #include "docksight/io/sequence.hpp"
 #include "docksight/simulator/simulation_run.hpp"
 #include "simulator_test_support.hpp"
@@ -59,6 +61,46 @@ class TestSimulationRun final : public QObject {
     auto reader = SequenceReader::open(options.out_directory);
     QVERIFY(reader.isOk());
     for (const auto& info : reader.value()->frames()) QCOMPARE(info.exposure_us, 1234.0);
+  }
+
+  // Motion blur follows the scenario: the moving docking UUV's frames change, the still static
+  // one's do not; the truth is the same either way. Out-of-range effects are refused by name.
+  void imageEffectsReachTheFrames() {
+    const auto run = [](const std::string& scenario, const ImageEffects& effects, const QString& directory) {
+      SimulationRunOptions options;
+      options.scenario = scenario;
+      options.out_directory = directory.toStdString();
+      options.scenario_options.frames = 3;
+      options.exposure_us = 30000.0;
+      options.image_effects = effects;
+      auto summary = runSimulation(options, simtest::shippedCamera(), simtest::shippedUuv());
+      if (!summary) qFatal("runSimulation: %s", summary.error().c_str());
+      auto reader = SequenceReader::open(options.out_directory);
+      if (!reader) qFatal("%s", reader.error().c_str());
+      std::vector<FramePtr> frames;
+      for (std::size_t i = 0; i < 3; ++i) frames.push_back(reader.value()->read(i).value());
+      return frames;
+    };
+    QTemporaryDir dir;
+    ImageEffects blur;
+    blur.motion_blur = true;
+    const auto docking_sharp = run("docking", {}, dir.filePath("docking-sharp"));
+    const auto docking_blurred = run("docking", blur, dir.filePath("docking-blurred"));
+    const auto static_sharp = run("static", {}, dir.filePath("static-sharp"));
+    const auto static_blurred = run("static", blur, dir.filePath("static-blurred"));
+    for (std::size_t i = 0; i < 3; ++i) {
+      QVERIFY(cv::norm(docking_sharp[i]->image, docking_blurred[i]->image, cv::NORM_INF) > 0.0);
+      QCOMPARE(cv::norm(static_sharp[i]->image, static_blurred[i]->image, cv::NORM_INF), 0.0);
+      QVERIFY((docking_sharp[i]->truth->pose.position_m - docking_blurred[i]->truth->pose.position_m).norm() < 1e-9);
+    }
+
+    SimulationRunOptions options;
+    options.scenario = "static";
+    options.out_directory = dir.filePath("refused").toStdString();
+    options.image_effects.hot_pixel_fraction = 0.2;
+    auto refused = runSimulation(options, simtest::shippedCamera(), simtest::shippedUuv());
+    QVERIFY(!refused.isOk());
+    QVERIFY2(refused.error().find("hot_pixel_fraction") != std::string::npos, refused.error().c_str());
   }
 
   void badOptionsFail() {

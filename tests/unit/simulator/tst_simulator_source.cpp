@@ -1,10 +1,14 @@
 // The `simulator` source plugin, loaded as the host loads it: metadata, lifecycle, frames with
-// truth, exposure/gain commands clamped, quantised and read back.
+// truth, exposure/gain commands clamped, quantised, read back and (with a latency) applied
+// frames later; the image effects' parameters reaching the frames.
 #include <QPluginLoader>
 #include <QtTest>
 
+#include <opencv2/core.hpp>
+
 #include "docksight/interfaces/frame_source.hpp"
 #include "docksight/plugin_registry.hpp"
+#include "rendered_measures.hpp"
 
 using namespace docksight::core;
 
@@ -39,7 +43,10 @@ class TestSimulatorSource final : public QObject {
     QVERIFY(info->kind == PluginKind::Source);
     schema_ = info->schema;
     for (const char* name : {"scenario", "seed", "frames", "real_time", "frame_rate_hz", "depth_m", "turbidity",
-                             "led_current_ma", "ambient", "distractors", "sun_glare", "flashing", "camera", "uuv_model"}) {
+                             "led_current_ma", "ambient", "distractors", "sun_glare", "flashing", "camera", "uuv_model",
+                             "motion_blur", "prnu_fraction", "dsnu_e", "hot_pixel_fraction",
+                             "hot_pixel_dark_current_e_per_s", "edge_psf_growth", "camera_seed",
+                             "exposure_latency_frames"}) {
       QVERIFY2(findSpec(schema_, name) != nullptr, name);
     }
   }
@@ -92,6 +99,145 @@ class TestSimulatorSource final : public QObject {
     QCOMPARE(frame.value()->exposure_us, applied_us);
     QCOMPARE(frame.value()->gain_db, 24.0);
     QVERIFY(!source->setExposure(std::numeric_limits<double>::quiet_NaN()));
+  }
+
+  // An exposure command reaches the frames `exposure_latency_frames` frames after the next one;
+  // each frame carries the exposure it was taken with, and its pixels follow that exposure.
+  void exposureCommandsWaitTheirLatency_data() {
+    QTest::addColumn<int>("latency_frames");
+    QTest::newRow("0") << 0;
+    QTest::newRow("1") << 1;
+    QTest::newRow("2") << 2;
+  }
+  void exposureCommandsWaitTheirLatency() {
+    QFETCH(int, latency_frames);
+    ParameterSet overrides;
+    overrides.set("scenario", std::string("static"));
+    overrides.set("exposure_us", 40000.0);
+    overrides.set("exposure_latency_frames", std::int64_t{latency_frames});
+    auto source = makeSource(overrides);
+    QVERIFY(source && source->open() && source->start());
+    const auto grab = [&source]() {
+      auto frame = source->grab();
+      if (!frame) qFatal("grab: %s", frame.status().message().c_str());
+      return frame.value();
+    };
+    const FramePtr before = grab();
+    QCOMPARE(before->exposure_us, 40000.0);
+    QVERIFY(source->setExposure(5000.0));
+    QCOMPARE(source->exposureUs(), 5000.0);  // read back at once, as the camera's setting
+    for (int k = 1; k <= 3; ++k) {
+      const FramePtr frame = grab();
+      const double expected_us = k > latency_frames ? 5000.0 : 40000.0;
+      QVERIFY2(frame->exposure_us == expected_us,
+               qPrintable(QString("frame %1 after the command: %2 us").arg(k).arg(frame->exposure_us)));
+      // The pixels were exposed with it: the scene is dimmer at the shorter exposure.
+      const double mean = cv::mean(frame->image)[0], mean_before = cv::mean(before->image)[0];
+      if (expected_us < 40000.0) {
+        QVERIFY2(mean < 0.5 * mean_before, qPrintable(QString("mean %1 against %2 before").arg(mean).arg(mean_before)));
+      } else {
+        QVERIFY2(std::abs(mean - mean_before) < 0.02 * mean_before, qPrintable(QString("mean %1 against %2").arg(mean).arg(mean_before)));
+      }
+    }
+  }
+
+  // Commands in consecutive frames with latency 1 form a pipeline: each frame has the command of
+  // two frames before; two commands for the same frame: the later wins.
+  void exposureCommandsPipeline() {
+    ParameterSet overrides;
+    overrides.set("scenario", std::string("static"));
+    overrides.set("exposure_us", 1000.0);
+    overrides.set("exposure_latency_frames", std::int64_t{1});
+    auto source = makeSource(overrides);
+    QVERIFY(source && source->open() && source->start());
+    std::vector<double> seen;
+    for (const double command : {2000.0, 3000.0, 4000.0}) {
+      QVERIFY(source->setExposure(command));
+      auto frame = source->grab();
+      QVERIFY(frame);
+      seen.push_back(frame.value()->exposure_us);
+    }
+    QVERIFY(source->setExposure(7000.0));
+    QVERIFY(source->setExposure(8000.0));
+    for (int i = 0; i < 2; ++i) {
+      auto frame = source->grab();
+      QVERIFY(frame);
+      seen.push_back(frame.value()->exposure_us);
+    }
+    QCOMPARE(seen, (std::vector<double>{1000.0, 2000.0, 3000.0, 4000.0, 8000.0}));
+  }
+
+  // The fixed pattern is the camera's: the same in every frame of one camera seed, another for
+  // another seed.
+  void fixedPatternFollowsTheCameraSeed() {
+    const auto frames = [this](std::int64_t camera_seed, double dsnu_e) {
+      ParameterSet overrides;
+      overrides.set("scenario", std::string("static"));
+      overrides.set("exposure_us", 100000.0);
+      overrides.set("dsnu_e", dsnu_e);
+      overrides.set("camera_seed", camera_seed);
+      auto source = makeSource(overrides);
+      if (!source || !source->open() || !source->start()) qFatal("source");
+      std::vector<cv::Mat> images;
+      for (int i = 0; i < 2; ++i) {
+        auto frame = source->grab();
+        if (!frame) qFatal("grab: %s", frame.status().message().c_str());
+        cv::Mat values;
+        frame.value()->image.convertTo(values, CV_64F);
+        images.push_back(values);
+      }
+      return images;
+    };
+    const auto correlation = [](const cv::Mat& a, const cv::Mat& b) {
+      cv::Scalar mean_a, sd_a, mean_b, sd_b;
+      cv::meanStdDev(a, mean_a, sd_a);
+      cv::meanStdDev(b, mean_b, sd_b);
+      return cv::mean((a - mean_a[0]).mul(b - mean_b[0]))[0] / (sd_a[0] * sd_b[0]);
+    };
+    const std::vector<cv::Mat> uniform = frames(1, 0.0);
+    const std::vector<cv::Mat> camera_a = frames(5, 500.0);  // 500 e-: 7 grey levels at 8 bits
+    const std::vector<cv::Mat> camera_b = frames(6, 500.0);
+    const cv::Mat pattern_0 = camera_a[0] - uniform[0], pattern_1 = camera_a[1] - uniform[1];
+    QVERIFY2(correlation(pattern_0, pattern_1) > 0.9, qPrintable(QString::number(correlation(pattern_0, pattern_1))));
+    QVERIFY(std::abs(correlation(pattern_0, camera_b[0] - uniform[0])) < 0.05);
+  }
+
+  // Manual flight with motion blur: a UUV carried across the view by the current leaves a
+  // streak along its motion, as long as its travel during the exposure.
+  void motionBlurStreaksTheManualFlight() {
+    const auto noseBlob = [this](bool motion_blur, Eigen::Vector2d* start_px) {
+      ParameterSet overrides;
+      overrides.set("scenario", std::string("manual"));
+      overrides.set("current_drift_mps", 2.0);
+      overrides.set("exposure_us", 20000.0);
+      overrides.set("led_current_ma", 2.0);  // the nose LED below saturation, to see its shape
+      overrides.set("turbidity", 0.05);     // clear water: the core, not the glow, makes the blob
+      overrides.set("motion_blur", motion_blur);
+      auto source = makeSource(overrides);
+      if (!source || !source->open() || !source->start()) qFatal("source");
+      auto frame = source->grab();
+      if (!frame || !frame.value()->truth) qFatal("grab: %s", frame.status().message().c_str());
+      const Eigen::Vector2d start = frame.value()->truth->leds[0].pixel;  // nose, at the exposure's start
+      *start_px = start;
+      // 2 m/s for 20 ms is 4 cm to the right: at 7.25 m, 956 x 0.04 / 7.25 = 5.3 px.
+      const Eigen::Vector2d middle = start + Eigen::Vector2d(motion_blur ? 2.64 : 0.0, 0.0);
+      const double background = cv::mean(frame.value()->image(cv::Rect(static_cast<int>(start.x()) - 60,
+                                                                       static_cast<int>(start.y()) - 10, 20, 20)))[0];
+      return docksight::simtest::blobMoments(frame.value()->image, middle, 6, background);
+    };
+    Eigen::Vector2d start_sharp, start_blurred;
+    const docksight::simtest::BlobMoments sharp = noseBlob(false, &start_sharp);
+    const docksight::simtest::BlobMoments streak = noseBlob(true, &start_blurred);
+    QVERIFY((start_sharp - start_blurred).norm() < 1e-9);  // the same truth
+    const double travel_px = 956.0 * 0.04 / 7.25;
+    const double added_x = streak.covariance(0, 0) - sharp.covariance(0, 0);
+    const double added_y = streak.covariance(1, 1) - sharp.covariance(1, 1);
+    qInfo("nose LED streak: x variance +%.2f px^2 (L^2/12 = %.2f), y %+.2f px^2; centroid moved %.2f px", added_x,
+          travel_px * travel_px / 12.0, added_y, streak.centroid.x() - sharp.centroid.x());
+    // Noise and 8-bit steps blur the measure a little.
+    QVERIFY(std::abs(added_x / (travel_px * travel_px / 12.0) - 1.0) < 0.2);
+    QVERIFY(std::abs(added_y) < 0.2);
+    QVERIFY(std::abs(streak.centroid.x() - sharp.centroid.x() - 0.5 * travel_px) < 0.3);
   }
 
   void liveConditionChangesAreAccepted() {
