@@ -6,6 +6,8 @@ add_executable(docksight-cli
   cli/pipeline_setup.hpp
   cli/command_plugins.cpp
   cli/command_simulate.cpp
+  cli/simulate_image_effects.cpp
+  cli/simulate_image_effects.hpp
   cli/command_process.cpp
   cli/command_eval.cpp
   cli/command_record.cpp

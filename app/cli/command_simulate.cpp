@@ -1,6 +1,8 @@
 // docksight-cli simulate --scenario docking|docking-5ma|barge|static --out DIR [--seed N]
 //                        [--frames N] [--exposure-us E] [--gain-db G] [--depth-m D]
 //                        [--camera FILE] [--uuv FILE] [--force]
+//                        [--motion-blur] [--fixed-pattern-noise PRNU,DSNU_E] [--hot-pixels F[,E_PER_S]]
+//                        [--edge-psf-growth G] [--camera-seed N]
 #include <cmath>
 #include <cstdio>
 
@@ -11,6 +13,7 @@
 #include "docksight/io/model_files.hpp"
 #include "docksight/simulator/simulation_run.hpp"
 #include "docksight/stop_signals.hpp"
+#include "simulate_image_effects.hpp"
 
 namespace docksight::cli {
 
@@ -42,6 +45,7 @@ int runSimulateCommand(const QStringList& arguments) {
   parser.addOption({"depth-m", "Camera depth in metres (default: the scenario's own).", "m"});
   parser.addOption({"camera", "camera.json (default: the default configuration's default_models.camera).", "file"});
   parser.addOption({"uuv", "uuv.json (default: the default configuration's default_models.uuv).", "file"});
+  addImageEffectsOptions(parser);
   parser.process(arguments);
 
   if (!parser.isSet("out")) {
@@ -70,6 +74,7 @@ int runSimulateCommand(const QStringList& arguments) {
   }
   if (parser.isSet("exposure-us")) options.exposure_us = exposure_us;
   if (parser.isSet("depth-m")) options.scenario_options.depth_m = depth_m;
+  if (!parseImageEffectsOptions(parser, options.image_effects)) return 2;
 
   // The models the default configuration names, unless the options name others.
   auto defaults = core::loadDefaultConfiguration();

@@ -34,6 +34,9 @@ class TestCli final : public QObject {
   void processRunsWithEitherDetectorAlone();
   void pluginsJsonCarriesSchemasAndHints();
   void simulateWritesASequence();
+  void simulateTakesImageEffects();
+  void simulateRefusesBadImageEffects_data();
+  void simulateRefusesBadImageEffects();
   void evalScoresASequence();
   void singleFrameCarriesNothingBetweenFrames();
   void sourceShortcutsAreChecked_data();
@@ -93,6 +96,67 @@ void TestCli::simulateWritesASequence() {
   const Run bad_seed = runCli({"simulate", "--seed", "minus one", "--out", work_.filePath("x")});
   QCOMPARE(bad_seed.exit_code, 2);
   QVERIFY(bad_seed.err.contains("--seed"));
+}
+
+// The image-effect options change the frames, never the truth; the same camera seed gives the
+// same hot pixels in every frame; motion blur changes the moving docking UUV's frames.
+void TestCli::simulateTakesImageEffects() {
+  const auto bytes = [](const QString& path) {
+    QFile file(path);
+    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+  };
+  const auto image = [](const QString& directory, const char* name) {
+    return cv::imread((directory + "/frames/" + name).toStdString(), cv::IMREAD_UNCHANGED);
+  };
+  const QString plain = work_.filePath("effects-plain");
+  const QString effects = work_.filePath("effects-on");
+  const QStringList common{"simulate", "--scenario", "static", "--frames", "3", "--seed", "2", "--exposure-us", "5000"};
+  const Run a = runCli(common + QStringList{"--out", plain});
+  QVERIFY2(a.exit_code == 0, a.err.constData());
+  const Run b = runCli(common + QStringList{"--out", effects, "--motion-blur", "--fixed-pattern-noise", "0.01,5",
+                                            "--hot-pixels", "0.001,10000000", "--edge-psf-growth", "0.5", "--camera-seed", "4"});
+  QVERIFY2(b.exit_code == 0, b.err.constData());
+  QCOMPARE(bytes(effects + "/truth.csv"), bytes(plain + "/truth.csv"));
+  cv::Mat first;
+  for (const char* name : {"000000.png", "000001.png", "000002.png"}) {
+    const cv::Mat without = image(plain, name), with = image(effects, name);
+    QVERIFY(!without.empty() && !with.empty());
+    // 1e7 e-/s hot pixels fill their wells in 5 ms, far above the dark water at 20 m depth.
+    const cv::Mat hot = (with - without) > 40;
+    if (first.empty()) first = hot;
+    QCOMPARE(cv::countNonZero(hot != first), 0);
+  }
+  QVERIFY(cv::countNonZero(first) > 340);  // 362 pixels are hot; the LEDs may hide a few
+
+  const QStringList docking{"simulate", "--scenario", "docking", "--frames", "2", "--seed", "2"};
+  const Run sharp = runCli(docking + QStringList{"--out", work_.filePath("docking-sharp")});
+  const Run blurred = runCli(docking + QStringList{"--out", work_.filePath("docking-blurred"), "--motion-blur"});
+  QVERIFY2(sharp.exit_code == 0 && blurred.exit_code == 0, blurred.err.constData());
+  QCOMPARE(bytes(work_.filePath("docking-blurred/truth.csv")), bytes(work_.filePath("docking-sharp/truth.csv")));
+  QVERIFY(cv::norm(image(work_.filePath("docking-sharp"), "000000.png"), image(work_.filePath("docking-blurred"), "000000.png"),
+                   cv::NORM_INF) > 0.0);
+}
+
+void TestCli::simulateRefusesBadImageEffects_data() {
+  QTest::addColumn<QStringList>("options");
+  QTest::addColumn<QString>("reason");
+  QTest::newRow("one number for two") << QStringList{"--fixed-pattern-noise", "0.01"} << "--fixed-pattern-noise needs PRNU,DSNU_E";
+  QTest::newRow("PRNU of 2") << QStringList{"--fixed-pattern-noise", "2,5"} << "--fixed-pattern-noise: prnu_fraction must be";
+  QTest::newRow("negative DSNU") << QStringList{"--fixed-pattern-noise", "0,-1"} << "dsnu_e must be";
+  QTest::newRow("half the pixels hot") << QStringList{"--hot-pixels", "0.5"} << "--hot-pixels: hot_pixel_fraction must be";
+  QTest::newRow("hot pixels nan") << QStringList{"--hot-pixels", "nan"} << "--hot-pixels needs";
+  QTest::newRow("growth abc") << QStringList{"--edge-psf-growth", "abc"} << "--edge-psf-growth needs a number";
+  QTest::newRow("camera seed -3") << QStringList{"--camera-seed", "-3"} << "--camera-seed needs a non-negative integer";
+}
+
+void TestCli::simulateRefusesBadImageEffects() {
+  QFETCH(QStringList, options);
+  QFETCH(QString, reason);
+  const QString out = work_.filePath("never-written");
+  const Run run = runCli(QStringList{"simulate", "--scenario", "static", "--frames", "1", "--out", out} + options);
+  QCOMPARE(run.exit_code, 2);
+  QVERIFY2(run.err.contains(reason.toUtf8()), run.err.constData());
+  QVERIFY(!QFile::exists(out + "/frames.csv"));
 }
 
 void TestCli::evalScoresASequence() {

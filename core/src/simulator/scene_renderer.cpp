@@ -193,8 +193,8 @@ struct SceneRenderer::Impl final {
     if (first && middle && last) travel_px = (*middle - *first).norm() + (*last - *middle).norm();
     const auto stepsFor = [&](double step_px) {
       const double steps = std::ceil(travel_px / step_px);
-      return std::isfinite(steps) ? std::clamp(static_cast<int>(steps), 1, ImageEffects::kMaxMotionBlurSteps)
-                                  : ImageEffects::kMaxMotionBlurSteps;
+      if (!(steps < ImageEffects::kMaxMotionBlurSteps)) return ImageEffects::kMaxMotionBlurSteps;  // also NaN
+      return std::max(static_cast<int>(steps), 1);
     };
     const int core_steps = stepsFor(ImageEffects::kMotionBlurStep_px);
     const int wide_steps = std::min(core_steps, stepsFor(std::max(ImageEffects::kMotionBlurStep_px, 0.5 * kLensScatterGamma_px)));

@@ -1,5 +1,7 @@
 // Time to render one frame at the report camera's full (1392x1040) and used (696x520) sizes,
-// for a docking pose with and without distractors and sun glare. Goal: < 20 ms at 1392x1040.
+// for a docking pose with and without distractors and sun glare, and with every image effect on
+// (the UUV closing at 0.5 m/s and swaying at 0.3 m/s during the exposure, fixed-pattern noise,
+// hot pixels, edge blur). Goal: < 20 ms at 1392x1040.
 #include <benchmark/benchmark.h>
 
 #include <numbers>
@@ -11,7 +13,7 @@ using namespace docksight::core;
 
 namespace {
 
-void renderFrame(benchmark::State& state, const char* camera_name, double range_m, bool busy) {
+void renderFrame(benchmark::State& state, const char* camera_name, double range_m, bool busy, bool effects = false) {
   auto camera = loadCameraModel(std::string(DOCKSIGHT_RESOURCE_DIR) + "/models/" + camera_name + ".json");
   auto uuv = loadUuvModel(std::string(DOCKSIGHT_RESOURCE_DIR) + "/models/iver2-5led.json");
   if (!camera || !uuv) {
@@ -30,6 +32,22 @@ void renderFrame(benchmark::State& state, const char* camera_name, double range_
   }
   // The exposure controller's working point: LEDs saturated into 40-70 px blobs.
   request.exposure_us = renderer.autoExposure_us(request) * 30.0;
+  if (effects) {
+    ImageEffects all;
+    all.motion_blur = true;
+    all.prnu_fraction = 0.01;
+    all.dsnu_e = 5.0;
+    all.hot_pixel_fraction = 0.0005;
+    all.edge_psf_growth = 0.5;
+    if (!renderer.setImageEffects(all)) {
+      state.SkipWithError("image effects refused");
+      return;
+    }
+    const Eigen::Vector3d velocity_m_per_s(-0.5, 0.3, 0.0);
+    request.end_pose = request.pose;
+    request.end_pose->position_m += velocity_m_per_s * request.exposure_us * 1e-6;
+    state.counters["exposure_ms"] = request.exposure_us * 1e-3;
+  }
   std::uint64_t frame = 0;
   for (auto _ : state) {
     request.frame_index = frame++;
@@ -46,5 +64,8 @@ BENCHMARK_CAPTURE(renderFrame, full_1392x1040_2m, "camera-1392x1040", 2.0, false
 BENCHMARK_CAPTURE(renderFrame, full_1392x1040_busy, "camera-1392x1040", 8.0, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(renderFrame, used_696x520_8m, "camera-696x520", 8.0, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(renderFrame, used_696x520_busy, "camera-696x520", 8.0, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(renderFrame, full_1392x1040_8m_effects, "camera-1392x1040", 8.0, false, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(renderFrame, full_1392x1040_2m_effects, "camera-1392x1040", 2.0, false, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(renderFrame, used_696x520_8m_effects, "camera-696x520", 8.0, false, true)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -195,6 +195,35 @@ class TestImageEffects final : public QObject {
     QVERIFY((nearly.covariance - sharp.covariance).norm() < 1e-3);
   }
 
+  // An end pose far away or behind the camera renders (as far as the LED stays in view); moving
+  // away, the LED gives no more light than when still.
+  void motionBlurToWildEndPosesIsSafe_data() {
+    QTest::addColumn<double>("end_xi_m");
+    QTest::addColumn<double>("end_mu_m");
+    QTest::addColumn<bool>("moving_away");
+    QTest::newRow("a kilometre across") << 7.0 << 1000.0 << true;
+    QTest::newRow("behind the camera") << -5.0 << 0.0 << false;  // passes the lens on its way
+    QTest::newRow("1e12 m away") << 1e12 << 1e12 << true;
+  }
+  void motionBlurToWildEndPosesIsSafe() {
+    QFETCH(double, end_xi_m);
+    QFETCH(double, end_mu_m);
+    QFETCH(bool, moving_away);
+    SceneRenderer renderer(camera_, uuv_);
+    ImageEffects effects;
+    effects.motion_blur = true;
+    QVERIFY(renderer.setImageEffects(effects));
+    RenderRequest request = singleLedAtNight({7.0, 0.0, 0.0});
+    request.exposure_us = renderer.autoExposure_us(request, 0.5);
+    const Eigen::Vector2d start = *camera_.project(request.pose.toCamera(uuv_.leds[0].position_m));
+    const double still = momentsAround(render(renderer, request).image, start, 20).total;
+    request.end_pose = request.pose;
+    request.end_pose->position_m = Eigen::Vector3d(end_xi_m, end_mu_m, 0.0);
+    const Frame frame = render(renderer, request);
+    QCOMPARE(frame.image.cols, camera_.width_px);
+    if (moving_away) QVERIFY(cv::sum(frame.image)[0] <= 1.01 * still);
+  }
+
   // The end pose of an exposure: part of the way to the next sample in a moving scenario,
   // carried on past the last sample, none for a matrix of still poses.
   void exposureEndPoseFollowsTheScenario() {
