@@ -8,6 +8,8 @@ add_executable(docksight-cli
   cli/command_simulate.cpp
   cli/controller_exposure.cpp
   cli/controller_exposure.hpp
+  cli/simulate_image_effects.cpp
+  cli/simulate_image_effects.hpp
   cli/command_process.cpp
   cli/command_eval.cpp
   cli/command_record.cpp

@@ -3,6 +3,8 @@
 //                        [--exposure-schedule FILE] [--settle-frames N] [--controller-config FILE]
 //                        [--gain-db G] [--depth-m D] [--camera FILE] [--uuv FILE] [--force]
 //                        [--error-budget NAME|FILE [--world-seed N]]
+//                        [--motion-blur] [--fixed-pattern-noise PRNU,DSNU_E] [--hot-pixels F[,E_PER_S]]
+//                        [--edge-psf-growth G] [--camera-seed N]
 // Exposure: by default the trial operator's (barge, static) or the tracker's controller (closed
 // loop, as on the camera); a fixed value, an operator's schedule, or the true pose's oracle
 // exposure only when asked.
@@ -19,6 +21,7 @@
 #include "docksight/simulator/simulation_run.hpp"
 #include "docksight/simulator/simulator.hpp"
 #include "docksight/stop_signals.hpp"
+#include "simulate_image_effects.hpp"
 
 namespace docksight::cli {
 
@@ -71,6 +74,7 @@ int runSimulateCommand(const QStringList& arguments) {
                     "truth-uuv.json are what was rendered.",
                     "name|file"});
   parser.addOption({"world-seed", "Seed of the error budget's true world (default 1; independent of --seed).", "n", "1"});
+  addImageEffectsOptions(parser);
   parser.process(arguments);
 
   if (!parser.isSet("out")) {
@@ -140,6 +144,7 @@ int runSimulateCommand(const QStringList& arguments) {
     options.exposure_schedule = std::move(schedule).value();
   }
   if (parser.isSet("depth-m")) options.scenario_options.depth_m = depth_m;
+  if (!parseImageEffectsOptions(parser, options.image_effects)) return 2;
 
   // The models the default configuration names, unless the options name others.
   auto defaults = core::loadDefaultConfiguration();

@@ -8,6 +8,7 @@
 #include "docksight/io/json_file.hpp"
 #include "docksight/io/model_files.hpp"
 #include "docksight/io/sequence.hpp"
+#include "docksight/simulator/exposure_motion.hpp"
 #include "docksight/simulator/simulator.hpp"
 #include "docksight/simulator/true_world.hpp"
 #include "sensor_model.hpp"
@@ -62,6 +63,7 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
     return Status::error(std::string("cannot set up the renderer: ") + e.what());
   }
   if (auto why = renderer->problem()) return Status::error(*why);
+  if (Status effects = renderer->setImageEffects(options.image_effects); !effects) return effects;
   auto writer = SequenceWriter::create(options.out_directory, camera, uuv, options.into_non_empty_directory);
   if (!writer) return writer.status();
   SimulationRunSummary summary;
@@ -131,6 +133,8 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
         request.exposure_us = operator_exposure_us;
       } else if (closed_loop) request.exposure_us = loop_exposure_us;
       else request.exposure_us = renderer->autoExposure_us(request);
+      if (options.image_effects.motion_blur)
+        request.end_pose = exposureEndPose(*scenario.value(), index, request.exposure_us);
       frame = renderer->render(request);
     } catch (const std::exception& e) {
       frame = Status::error(std::string("cannot be rendered: ") + e.what());

@@ -75,6 +75,9 @@ class Scenario {
   // operator: a nominal view of the test setting (barge: the UUV nose-on on the optical axis at
   // the setting's range and depth), not the frame's own pose. Empty when it has none.
   virtual std::optional<ScenarioSample> operatorReference(std::size_t /*frame_index*/) const { return std::nullopt; }
+  // True when the UUV moves continuously from one sample to the next (motion blur follows
+  // it); false when the samples are still poses, one after another (a test matrix).
+  virtual bool movesBetweenSamples() const { return false; }
 };
 
 // "docking", "docking-5ma", "barge" or "static"; unknown names and bad options fail with the

@@ -12,6 +12,7 @@
 #include "docksight/simulator/exposure_schedule.hpp"
 #include "docksight/simulator/error_budget.hpp"
 #include "docksight/simulator/scenario.hpp"
+#include "docksight/simulator/simulator.hpp"
 #include "docksight/status.hpp"
 #include "docksight/uuv_model.hpp"
 
@@ -49,6 +50,10 @@ struct SimulationRunOptions final {
   std::optional<ErrorBudget> error_budget;
   std::string error_budget_source;  // the name or path it came from, for error-budget.json
   std::uint64_t world_seed = 1;     // the true world's draw; independent of the noise seed
+  // Motion blur, fixed-pattern noise, hot pixels, edge blur (all off: the ideal camera). With
+  // motion blur each frame's exposure ends at the pose interpolated toward the next sample
+  // (exposureEndPose).
+  ImageEffects image_effects;
 };
 
 // The files a run with an error budget writes beside the sequence.
