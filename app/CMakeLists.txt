@@ -6,6 +6,9 @@ add_executable(docksight-cli
   cli/pipeline_setup.hpp
   cli/command_plugins.cpp
   cli/command_simulate.cpp
+  cli/simulate_checkerboard.cpp
+  cli/simulate_checkerboard.hpp
+  cli/command_calibrate_checkerboard.cpp
   cli/command_process.cpp
   cli/command_eval.cpp
   cli/command_record.cpp

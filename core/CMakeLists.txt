@@ -2,6 +2,12 @@
 # Qt Core, OpenCV (core, imgproc, imgcodecs) and Eigen; no widgets, no VTK.
 add_library(docksight_core SHARED
   src/camera_model.cpp
+  src/calibration/checkerboard_calibration.cpp
+  src/calibration/checkerboard_corners.cpp
+  src/calibration/checkerboard_pattern.cpp
+  src/calibration/checkerboard_views.cpp
+  src/calibration/pinhole_fit.cpp
+  src/calibration/refractive_fit.cpp
   src/config.cpp
   src/cli_options.cpp
   src/detection.cpp
@@ -52,6 +58,8 @@ target_link_libraries(docksight_core PUBLIC
   Qt6::Core
   opencv_core opencv_imgproc opencv_imgcodecs
   Eigen3::Eigen)
+# The checkerboard calibration's corner finder and pinhole fit (calib3d, never highgui).
+target_link_libraries(docksight_core PRIVATE opencv_calib3d)
 target_compile_definitions(docksight_core
   PRIVATE DOCKSIGHT_SOURCE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
           DOCKSIGHT_PLUGIN_SUBDIR="${DOCKSIGHT_PLUGIN_SUBDIR}"

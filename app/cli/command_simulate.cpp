@@ -1,6 +1,7 @@
 // docksight-cli simulate --scenario docking|docking-5ma|barge|static --out DIR [--seed N]
 //                        [--frames N] [--exposure-us E] [--gain-db G] [--depth-m D]
 //                        [--camera FILE] [--uuv FILE] [--force]
+// docksight-cli simulate --scenario checkerboard --pattern 9x6 --square-mm 40 --out DIR ...
 #include <cmath>
 #include <cstdio>
 
@@ -11,6 +12,7 @@
 #include "docksight/io/model_files.hpp"
 #include "docksight/simulator/simulation_run.hpp"
 #include "docksight/stop_signals.hpp"
+#include "simulate_checkerboard.hpp"
 
 namespace docksight::cli {
 
@@ -31,7 +33,7 @@ int runSimulateCommand(const QStringList& arguments) {
   QCommandLineParser parser;
   parser.setApplicationDescription("Render a simulator scenario into a sequence directory with truth.csv.");
   parser.addHelpOption();
-  parser.addOption({"scenario", "docking, docking-5ma, barge or static.", "name", "docking"});
+  parser.addOption({"scenario", "docking, docking-5ma, barge, static or checkerboard.", "name", "docking"});
   parser.addOption({"out", "Output sequence directory: new, or empty (a directory holding a sequence is never written).",
                     "dir"});
   parser.addOption({"force", "Write into --out even if it holds other files (never over a sequence)."});
@@ -42,6 +44,7 @@ int runSimulateCommand(const QStringList& arguments) {
   parser.addOption({"depth-m", "Camera depth in metres (default: the scenario's own).", "m"});
   parser.addOption({"camera", "camera.json (default: the default configuration's default_models.camera).", "file"});
   parser.addOption({"uuv", "uuv.json (default: the default configuration's default_models.uuv).", "file"});
+  addCheckerboardOptions(parser);
   parser.process(arguments);
 
   if (!parser.isSet("out")) {
@@ -50,6 +53,8 @@ int runSimulateCommand(const QStringList& arguments) {
   }
   core::SimulationRunOptions options;
   options.scenario = parser.value("scenario").toStdString();
+  if (options.scenario != kCheckerboardScenario)
+    if (const int refused = refuseCheckerboardOptions(parser); refused >= 0) return refused;
   options.out_directory = parser.value("out").toStdString();
   options.into_non_empty_directory = parser.isSet("force");
   bool ok = false;
@@ -94,6 +99,7 @@ int runSimulateCommand(const QStringList& arguments) {
     std::fprintf(stderr, "simulate: %s\n", uuv.error().c_str());
     return 1;
   }
+  if (options.scenario == kCheckerboardScenario) return runCheckerboardSimulate(parser, options, camera.value(), uuv.value());
   core::installStopSignals();  // a stop keeps the frames written so far as a whole sequence
   auto summary = core::runSimulation(options, camera.value(), uuv.value(), [](std::size_t done, std::size_t total) {
     if (done % 100 == 0 || done == total) std::fprintf(stderr, "\rsimulate: %zu / %zu frames", done, total);

@@ -12,5 +12,7 @@ int runEvalCommand(const QStringList& arguments);
 int runRecordCommand(const QStringList& arguments);
 int runCompareCommand(const QStringList& arguments);
 int runListenCommand(const QStringList& arguments);
+// `calibrate --checkerboard DIR ...` (command_calibrate_checkerboard.cpp).
+int runCheckerboardCalibrationCommand(const QStringList& arguments);
 
 }  // namespace docksight::cli

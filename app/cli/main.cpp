@@ -24,6 +24,8 @@ const std::map<QString, Command>& commands() {
       {"record", {docksight::cli::runRecordCommand, "run the pipeline on a source and record frames and results"}},
       {"compare", {docksight::cli::runCompareCommand, "compare two results CSVs frame by frame"}},
       {"listen", {docksight::cli::runListenCommand, "receive and print the pose datagrams of a udp output"}},
+      // Until the calibrate command forwards --checkerboard here, the checkerboard calibration is it.
+      {"calibrate", {docksight::cli::runCheckerboardCalibrationCommand, "fit camera.json to views of a checkerboard in water"}},
   };
   return table;
 }

@@ -1,6 +1,9 @@
 # Sources of the simulator area, added to docksight_core.
 target_sources(docksight_core PRIVATE
   background_clutter.cpp
+  checkerboard_poses.cpp
+  checkerboard_renderer.cpp
+  checkerboard_run.cpp
   electron_image.cpp
   led_emission.cpp
   manual_pilot.cpp
