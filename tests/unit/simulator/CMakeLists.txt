@@ -13,3 +13,6 @@ if(TARGET docksight_source_simulator)
   docksight_add_qtest(tst_simulator_source SOURCES tst_simulator_source.cpp)
   add_dependencies(tst_simulator_source docksight_source_simulator)
 endif()
+# The checkerboard scenario (renderer, poses, run) for the in-water calibration.
+docksight_add_qtest(tst_checkerboard_renderer SOURCES tst_checkerboard_renderer.cpp simulator_test_support.hpp
+  LIBRARIES opencv_imgproc)
