@@ -1,5 +1,6 @@
 add_subdirectory(core)
 add_subdirectory(simulator)
+add_subdirectory(calibration)
 add_subdirectory(docking)
 add_subdirectory(detection)
 add_subdirectory(pose)
