@@ -71,3 +71,7 @@ docksight_add_qtest(tst_pose_output SOURCES tst_pose_output.cpp)
 add_dependencies(tst_pose_output docksight-cli docksight_output_udp docksight_detector_threshold
   docksight_detector_gradient docksight_identifier_geometry docksight_solver_watt_lsq docksight_filter_kalman
   docksight_filter_ewma docksight_source_simulator)
+
+# simulate --scenario checkerboard and calibrate --checkerboard through docksight-cli.
+docksight_add_qtest(tst_cli_checkerboard SOURCES tst_cli_checkerboard.cpp TIMEOUT 300)
+add_dependencies(tst_cli_checkerboard docksight-cli)
