@@ -1,4 +1,5 @@
 add_subdirectory(simulator)
+add_subdirectory(calibration)
 add_subdirectory(detection)
 add_subdirectory(pose)
 add_subdirectory(filters)

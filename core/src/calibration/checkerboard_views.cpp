@@ -1,6 +1,7 @@
 #include "docksight/calibration/checkerboard_views.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <system_error>
 
