@@ -56,8 +56,10 @@ void fitBoth(benchmark::State& state) {
   const auto model = camera("camera-696x520");
   if (!model) return state.SkipWithError("camera model not found");
   CheckerboardRenderer renderer(*model, pattern25mm());
+  const auto poses = checkerboardPoses(*model, pattern25mm(), 24, 3);
+  if (!poses) return state.SkipWithError(poses.error().c_str());
   std::vector<CheckerboardView> views;
-  for (const Pose& pose : checkerboardPoses(*model, pattern25mm(), 24, 3).value()) {
+  for (const Pose& pose : poses.value()) {
     CheckerboardView view;
     for (const auto& pixel : renderer.cornerPixels(pose)) view.corners_px.push_back(*pixel);
     views.push_back(std::move(view));
