@@ -10,6 +10,9 @@ add_executable(docksight-cli
   cli/controller_exposure.hpp
   cli/simulate_image_effects.cpp
   cli/simulate_image_effects.hpp
+  cli/simulate_checkerboard.cpp
+  cli/simulate_checkerboard.hpp
+  cli/command_calibrate_checkerboard.cpp
   cli/command_process.cpp
   cli/command_eval.cpp
   cli/command_record.cpp

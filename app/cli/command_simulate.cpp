@@ -8,6 +8,7 @@
 // Exposure: by default the trial operator's (barge, static) or the tracker's controller (closed
 // loop, as on the camera); a fixed value, an operator's schedule, or the true pose's oracle
 // exposure only when asked.
+// docksight-cli simulate --scenario checkerboard --pattern 9x6 --square-mm 40 --out DIR ...
 #include <cmath>
 #include <cstdio>
 
@@ -22,6 +23,7 @@
 #include "docksight/simulator/simulator.hpp"
 #include "docksight/stop_signals.hpp"
 #include "simulate_image_effects.hpp"
+#include "simulate_checkerboard.hpp"
 
 namespace docksight::cli {
 
@@ -42,7 +44,7 @@ int runSimulateCommand(const QStringList& arguments) {
   QCommandLineParser parser;
   parser.setApplicationDescription("Render a simulator scenario into a sequence directory with truth.csv.");
   parser.addHelpOption();
-  parser.addOption({"scenario", "docking, docking-5ma, barge or static.", "name", "docking"});
+  parser.addOption({"scenario", "docking, docking-5ma, barge, static or checkerboard.", "name", "docking"});
   parser.addOption({"out", "Output sequence directory: new, or empty (a directory holding a sequence is never written).",
                     "dir"});
   parser.addOption({"force", "Write into --out even if it holds other files (never over a sequence)."});
@@ -75,6 +77,7 @@ int runSimulateCommand(const QStringList& arguments) {
                     "name|file"});
   parser.addOption({"world-seed", "Seed of the error budget's true world (default 1; independent of --seed).", "n", "1"});
   addImageEffectsOptions(parser);
+  addCheckerboardOptions(parser);
   parser.process(arguments);
 
   if (!parser.isSet("out")) {
@@ -83,6 +86,8 @@ int runSimulateCommand(const QStringList& arguments) {
   }
   core::SimulationRunOptions options;
   options.scenario = parser.value("scenario").toStdString();
+  if (options.scenario != kCheckerboardScenario)
+    if (const int refused = refuseCheckerboardOptions(parser); refused >= 0) return refused;
   options.out_directory = parser.value("out").toStdString();
   options.into_non_empty_directory = parser.isSet("force");
   bool ok = false;
@@ -169,6 +174,7 @@ int runSimulateCommand(const QStringList& arguments) {
     std::fprintf(stderr, "simulate: %s\n", uuv.error().c_str());
     return 1;
   }
+  if (options.scenario == kCheckerboardScenario) return runCheckerboardSimulate(parser, options, camera.value(), uuv.value());
   const bool fixed = options.exposure_us || options.exposure_schedule;
   const bool has_operator = core::scenarioHasOperator(options.scenario);
   options.operator_exposure = !fixed && (exposure_mode == "operator" || (exposure_mode == "auto" && has_operator));

@@ -18,3 +18,6 @@ endif()
 docksight_add_qtest(tst_simulated_exposure SOURCES tst_simulated_exposure.cpp simulator_test_support.hpp)
 docksight_add_qtest(tst_error_budget SOURCES tst_error_budget.cpp)
 docksight_add_qtest(tst_true_world SOURCES tst_true_world.cpp simulator_test_support.hpp)
+# The checkerboard scenario (renderer, poses, run) for the in-water calibration.
+docksight_add_qtest(tst_checkerboard_renderer SOURCES tst_checkerboard_renderer.cpp simulator_test_support.hpp
+  LIBRARIES opencv_imgproc)
