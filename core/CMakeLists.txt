@@ -2,6 +2,7 @@
 # Qt Core, OpenCV (core, imgproc, imgcodecs) and Eigen; no widgets, no VTK.
 add_library(docksight_core SHARED
   src/camera_model.cpp
+  src/camera_uncertainty.cpp
   src/config.cpp
   src/cli_options.cpp
   src/detection.cpp

@@ -182,6 +182,11 @@ std::optional<std::string> CameraModel::validate() const {
     else if (!(refraction->port_distance_m >= 0.0 && refraction->port_distance_m < 1.0))
       why << "port distance " << refraction->port_distance_m << " m is outside 0..1 m";
   }
+  if (why.tellp() == 0 && uncertainty) {
+    if (auto problem = uncertainty->validate()) why << *problem;
+    else if (uncertainty->port_distance_m && !refraction)
+      why << "uncertainty port_distance_m is given but the camera has no refraction";
+  }
   if (why.tellp() == 0) return std::nullopt;
   return why.str();
 }

@@ -53,6 +53,8 @@ std::optional<std::string> UuvModel::validate() const {
     if (!led.position_m.allFinite()) return "LED '" + led.id + "' has a non-finite position";
     if (!led.direction.allFinite() || std::abs(led.direction.norm() - 1.0) > 1e-6)
       return "LED '" + led.id + "' direction must be a unit vector";
+    if (led.position_sigma_m && !(led.position_sigma_m->allFinite() && led.position_sigma_m->minCoeff() >= 0.0))
+      return "LED '" + led.id + "' position_sigma_m must be finite deviations >= 0";
     for (char bit : led.flash_code)
       if (bit != '0' && bit != '1') return "LED '" + led.id + "' flash code must contain only 0 and 1";
   }

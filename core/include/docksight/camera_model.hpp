@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 
+#include "docksight/camera_uncertainty.hpp"
+
 namespace docksight::core {
 
 // Beyond these a camera model is refused as implausible: an image larger than any docking
@@ -51,6 +53,8 @@ class CameraModel final {
   std::optional<BrownDistortion> distortion;
   std::optional<FlatPortRefraction> refraction;
   PixelFormat pixel_format = PixelFormat::Mono8;
+  // What a calibration says of these values' accuracy; empty: unknown (projection ignores it).
+  std::optional<CameraUncertainty> uncertainty;
 
   // Camera point (xi, mu, nu) to pixel (p, q). Empty when the point is not in front of the
   // camera (xi <= 0) or the ray cannot leave the port (total internal reflection).

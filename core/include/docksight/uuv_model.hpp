@@ -21,6 +21,9 @@ struct Led final {
   std::string flash_code;  // '0'/'1' per frame, repeating; empty means always on
   // Which way the LED points in body axes (unit); the emission pattern is centred on it.
   Eigen::Vector3d direction = Eigen::Vector3d::UnitX();
+  // 1-sigma uncertainty of position_m per body axis (a survey's or a calibration's); empty:
+  // unknown.
+  std::optional<Eigen::Vector3d> position_sigma_m;
 
   bool isOnInFrame(long long frame_index) const;
 };

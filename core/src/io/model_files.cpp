@@ -1,6 +1,8 @@
 #include "docksight/io/model_files.hpp"
 
+#include <cmath>
 #include <limits>
+#include <utility>
 
 #include <QJsonArray>
 
@@ -18,12 +20,102 @@ QJsonArray toArray(std::initializer_list<double> values) {
   return array;
 }
 
+// Deviations are at most this: beyond it a value says nothing a deviation could mean.
+constexpr double kMaxDeviation = 1e7;
+constexpr double kMaxPositionDeviation_m = 100.0;
+
+Result<std::optional<double>> optionalDeviation(JsonFields& fields, const char* key) {
+  if (!fields.has(key)) return std::optional<double>{};
+  auto sigma = fields.requiredNumber(key, 0.0, kMaxDeviation);
+  if (!sigma) return sigma.status();
+  return std::optional<double>(sigma.value());
+}
+
+// camera.json's "uncertainty": every key optional (absent = unknown); "k" lists the five
+// coefficients' deviations with null for an unknown one.
+Result<CameraUncertainty> cameraUncertaintyFromJson(const QJsonValue& value, const std::string& context) {
+  if (!value.isObject()) return Status::error(context + " must be an object");
+  JsonFields fields(value.toObject(), context);
+  if (auto s = fields.rejectUnknownKeys({"fx_px", "fy_px", "p0_px", "q0_px", "k", "port_distance_m",
+                                         "fx_fy_p0_q0_covariance_px2"});
+      !s)
+    return s;
+  CameraUncertainty uncertainty;
+  const std::pair<const char*, std::optional<double>*> scalars[] = {{"fx_px", &uncertainty.fx_px},
+                                                                    {"fy_px", &uncertainty.fy_px},
+                                                                    {"p0_px", &uncertainty.p0_px},
+                                                                    {"q0_px", &uncertainty.q0_px},
+                                                                    {"port_distance_m", &uncertainty.port_distance_m}};
+  for (const auto& [key, target] : scalars) {
+    auto sigma = optionalDeviation(fields, key);
+    if (!sigma) return sigma.status();
+    *target = sigma.value();
+  }
+  if (fields.has("k")) {
+    const QJsonValue k = fields.value("k");
+    if (!k.isArray() || k.toArray().size() != 5)
+      return fields.fieldError("k", "must be an array of 5 deviations (null for an unknown one)");
+    const QJsonArray array = k.toArray();
+    for (qsizetype i = 0; i < 5; ++i) {
+      if (array[i].isNull()) continue;
+      if (!array[i].isDouble() || !(array[i].toDouble() >= 0.0 && array[i].toDouble() <= kMaxDeviation))
+        return fields.fieldError("k", "element " + std::to_string(i) + " must be a deviation in [0, 1e7] or null");
+      uncertainty.distortion_k[static_cast<std::size_t>(i)] = array[i].toDouble();
+    }
+  }
+  if (fields.has("fx_fy_p0_q0_covariance_px2")) {
+    const QJsonValue rows = fields.value("fx_fy_p0_q0_covariance_px2");
+    const char* shape = "must be 4 rows of 4 finite numbers (px^2)";
+    if (!rows.isArray() || rows.toArray().size() != 4) return fields.fieldError("fx_fy_p0_q0_covariance_px2", shape);
+    Eigen::Matrix4d covariance;
+    for (qsizetype r = 0; r < 4; ++r) {
+      const QJsonValue row = rows.toArray()[r];
+      if (!row.isArray() || row.toArray().size() != 4) return fields.fieldError("fx_fy_p0_q0_covariance_px2", shape);
+      for (qsizetype c = 0; c < 4; ++c) {
+        const QJsonValue element = row.toArray()[c];
+        if (!element.isDouble() || !std::isfinite(element.toDouble()) || std::abs(element.toDouble()) > 1e14)
+          return fields.fieldError("fx_fy_p0_q0_covariance_px2", shape);
+        covariance(static_cast<int>(r), static_cast<int>(c)) = element.toDouble();
+      }
+    }
+    uncertainty.intrinsics_covariance_px2 = covariance;
+  }
+  if (auto problem = uncertainty.validate()) return Status::error(context + ": " + *problem);
+  return uncertainty;
+}
+
+QJsonObject cameraUncertaintyToJson(const CameraUncertainty& uncertainty) {
+  QJsonObject json;
+  const std::pair<const char*, const std::optional<double>*> scalars[] = {
+      {"fx_px", &uncertainty.fx_px}, {"fy_px", &uncertainty.fy_px}, {"p0_px", &uncertainty.p0_px},
+      {"q0_px", &uncertainty.q0_px}, {"port_distance_m", &uncertainty.port_distance_m}};
+  for (const auto& [key, sigma] : scalars)
+    if (*sigma) json.insert(QLatin1String(key), **sigma);
+  bool any_k = false;
+  QJsonArray k;
+  for (const auto& sigma : uncertainty.distortion_k) {
+    any_k = any_k || sigma.has_value();
+    k.append(sigma ? QJsonValue(*sigma) : QJsonValue(QJsonValue::Null));
+  }
+  if (any_k) json.insert("k", k);
+  if (uncertainty.intrinsics_covariance_px2) {
+    QJsonArray rows;
+    for (int r = 0; r < 4; ++r) {
+      QJsonArray row;
+      for (int c = 0; c < 4; ++c) row.append((*uncertainty.intrinsics_covariance_px2)(r, c));
+      rows.append(row);
+    }
+    json.insert("fx_fy_p0_q0_covariance_px2", rows);
+  }
+  return json;
+}
+
 }  // namespace
 
 Result<CameraModel> cameraModelFromJson(const QJsonObject& json, const std::string& context) {
   JsonFields fields(json, context);
   if (auto s = fields.rejectUnknownKeys({"width", "height", "principal_point_px", "focal_px", "distortion",
-                                         "refraction", "pixel_format"});
+                                         "refraction", "pixel_format", "uncertainty"});
       !s)
     return s;
   CameraModel camera;
@@ -78,6 +170,11 @@ Result<CameraModel> cameraModelFromJson(const QJsonObject& json, const std::stri
   const auto pixel_format = pixelFormatFromString(format.value());
   if (!pixel_format) return fields.fieldError("pixel_format", "must be mono8, mono16 or bgr8");
   camera.pixel_format = *pixel_format;
+  if (fields.has("uncertainty")) {
+    auto uncertainty = cameraUncertaintyFromJson(fields.value("uncertainty"), context + ": uncertainty");
+    if (!uncertainty) return uncertainty.status();
+    camera.uncertainty = uncertainty.value();
+  }
   if (auto problem = camera.validate()) return Status::error(context + ": " + *problem);
   return camera;
 }
@@ -97,6 +194,7 @@ QJsonObject cameraModelToJson(const CameraModel& camera) {
     json.insert("refraction", QJsonObject{{"water_index", camera.refraction->water_index},
                                           {"port_distance_m", camera.refraction->port_distance_m}});
   json.insert("pixel_format", QString::fromStdString(toString(camera.pixel_format)));
+  if (camera.uncertainty) json.insert("uncertainty", cameraUncertaintyToJson(*camera.uncertainty));
   return json;
 }
 
@@ -128,7 +226,7 @@ Result<UuvModel> uuvModelFromJson(const QJsonObject& json, const std::string& co
     const std::string where = context + ": leds[" + std::to_string(i) + "]";
     if (!array[i].isObject()) return Status::error(where + " must be an object");
     JsonFields led_fields(array[i].toObject(), where);
-    if (auto s = led_fields.rejectUnknownKeys({"id", "position_m", "colour", "flash_code", "direction"}); !s) return s;
+    if (auto s = led_fields.rejectUnknownKeys({"id", "position_m", "colour", "flash_code", "direction", "position_sigma_m"}); !s) return s;
     Led led;
     auto id = led_fields.requiredString("id");
     if (!id) return id.status();
@@ -155,6 +253,18 @@ Result<UuvModel> uuvModelFromJson(const QJsonObject& json, const std::string& co
       const Eigen::Vector3d d(direction.value()[0], direction.value()[1], direction.value()[2]);
       if (d.norm() < 1e-9) return led_fields.fieldError("direction", "must not be the zero vector");
       led.direction = d.normalized();
+    }
+    if (led_fields.has("position_sigma_m")) {
+      // One deviation for every axis, or one per body axis.
+      if (led_fields.value("position_sigma_m").isDouble()) {
+        auto sigma = led_fields.requiredNumber("position_sigma_m", 0.0, kMaxPositionDeviation_m);
+        if (!sigma) return sigma.status();
+        led.position_sigma_m = Eigen::Vector3d::Constant(sigma.value());
+      } else {
+        auto sigma = led_fields.numberArray("position_sigma_m", 3, 0.0, kMaxPositionDeviation_m, true);
+        if (!sigma) return Status::error(sigma.error() + " (a deviation in metres, or one per body axis)");
+        led.position_sigma_m = Eigen::Vector3d(sigma.value()[0], sigma.value()[1], sigma.value()[2]);
+      }
     }
     uuv.leds.push_back(std::move(led));
   }
@@ -183,6 +293,10 @@ QJsonObject uuvModelToJson(const UuvModel& uuv) {
     if (!led.flash_code.empty()) object.insert("flash_code", QString::fromStdString(led.flash_code));
     if (!led.direction.isApprox(Eigen::Vector3d::UnitX()))
       object.insert("direction", toArray({led.direction.x(), led.direction.y(), led.direction.z()}));
+    if (led.position_sigma_m) {
+      const Eigen::Vector3d& sigma = *led.position_sigma_m;
+      object.insert("position_sigma_m", toArray({sigma.x(), sigma.y(), sigma.z()}));
+    }
     leds.append(object);
   }
   QJsonObject json{{"name", QString::fromStdString(uuv.name)},

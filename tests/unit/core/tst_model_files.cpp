@@ -42,6 +42,13 @@ class TestModelFiles final : public QObject {
   void uuvDefaults();
   void homingLed();
   void saveIsAtomic();
+  void modelsWithoutUncertaintyLoad();
+  void cameraUncertaintyRoundTrip();
+  void badCameraUncertainty_data();
+  void badCameraUncertainty();
+  void ledPositionSigma();
+  void badLedPositionSigma_data();
+  void badLedPositionSigma();
 };
 
 void TestModelFiles::goodCamera() {
@@ -188,6 +195,130 @@ void TestModelFiles::saveIsAtomic() {
   // A failing write (no such directory) leaves no partial file behind.
   QVERIFY(!writeFileAtomically(dir.filePath("missing/x.json").toStdString(), "{}"));
   QVERIFY(!QFile::exists(dir.filePath("missing/x.json")));
+}
+
+// Today's files carry no uncertainty: they load as unknown, and save without the new keys.
+void TestModelFiles::modelsWithoutUncertaintyLoad() {
+  QTemporaryDir dir;
+  const auto camera = loadCameraModel(writeText(dir, "camera.json", kGoodCamera));
+  QVERIFY(camera);
+  QVERIFY(!camera->uncertainty);
+  QVERIFY(!cameraModelToJson(camera.value()).contains("uncertainty"));
+  const auto shipped = loadCameraModel(DOCKSIGHT_RESOURCE_DIR "/models/camera-696x520.json");
+  QVERIFY(shipped);
+  QVERIFY(!shipped->uncertainty);
+  const auto uuv = loadUuvModel(DOCKSIGHT_RESOURCE_DIR "/models/iver2-5led.json");
+  QVERIFY(uuv);
+  for (const auto& led : uuv->leds) QVERIFY(!led.position_sigma_m);
+  const QJsonObject json = uuvModelToJson(uuv.value());
+  QVERIFY(!QJsonDocument(json).toJson().contains("position_sigma_m"));
+}
+
+void TestModelFiles::cameraUncertaintyRoundTrip() {
+  QTemporaryDir dir;
+  const QByteArray text = R"({"width": 696, "height": 520, "principal_point_px": [348.0, 260.0], "focal_px": 956.0,
+    "refraction": {"water_index": 1.33, "port_distance_m": 0.0459},
+    "uncertainty": {"fx_px": 0.8, "fy_px": 0.8, "p0_px": 0.3, "q0_px": 0.25, "k": [0.002, 0.004, null, null, null],
+                    "port_distance_m": 0.001,
+                    "fx_fy_p0_q0_covariance_px2": [[0.64, 0.64, 0.01, 0], [0.64, 0.64, 0.01, 0],
+                                                   [0.01, 0.01, 0.09, 0], [0, 0, 0, 0.0625]]}})";
+  const auto camera = loadCameraModel(writeText(dir, "camera.json", text));
+  QVERIFY2(camera, camera.isOk() ? "" : camera.error().c_str());
+  QVERIFY(camera->uncertainty);
+  const CameraUncertainty& u = *camera->uncertainty;
+  QCOMPARE(*u.fx_px, 0.8);
+  QCOMPARE(*u.q0_px, 0.25);
+  QCOMPARE(*u.distortion_k[1], 0.004);
+  QVERIFY(!u.distortion_k[2]);
+  QCOMPARE(*u.port_distance_m, 0.001);
+  QVERIFY(u.intrinsics_covariance_px2);
+  QCOMPARE((*u.intrinsics_covariance_px2)(2, 0), 0.01);
+  const std::string copy = dir.filePath("copy.json").toStdString();
+  QVERIFY(saveCameraModel(copy, camera.value()));
+  const auto back = loadCameraModel(copy);
+  QVERIFY2(back, back.isOk() ? "" : back.error().c_str());
+  QCOMPARE(cameraModelToJson(back.value()), cameraModelToJson(camera.value()));
+  QVERIFY(!back->uncertainty->distortion_k[4]);
+  // A block with some deviations only: the rest stay unknown.
+  const auto partial = loadCameraModel(writeText(dir, "partial.json",
+      R"({"width": 640, "height": 480, "principal_point_px": [320, 240], "focal_px": 700, "uncertainty": {"p0_px": 1.5}})"));
+  QVERIFY2(partial, partial.isOk() ? "" : partial.error().c_str());
+  QVERIFY(!partial->uncertainty->fx_px);
+  QCOMPARE(*partial->uncertainty->p0_px, 1.5);
+  QVERIFY(!partial->uncertainty->intrinsics_covariance_px2);
+}
+
+void TestModelFiles::badCameraUncertainty_data() {
+  QTest::addColumn<QByteArray>("uncertainty");
+  QTest::addColumn<QString>("expected");
+  QTest::newRow("not an object") << QByteArray("[1]") << "uncertainty must be an object";
+  QTest::newRow("negative") << QByteArray(R"({"fx_px": -0.1})") << "uncertainty: 'fx_px'";
+  QTest::newRow("not a number") << QByteArray(R"({"q0_px": "1"})") << "'q0_px' must be a number";
+  QTest::newRow("unknown key") << QByteArray(R"({"skew": 0.1})") << "uncertainty: unknown key 'skew'";
+  QTest::newRow("k size") << QByteArray(R"({"k": [0.1, 0.1]})") << "'k' must be an array of 5";
+  QTest::newRow("k negative") << QByteArray(R"({"k": [0.1, -0.1, null, null, null]})") << "'k' element 1";
+  QTest::newRow("covariance shape") << QByteArray(R"({"fx_fy_p0_q0_covariance_px2": [[1, 0], [0, 1]]})") << "4 rows of 4";
+  QTest::newRow("covariance asymmetric")
+      << QByteArray(R"({"fx_fy_p0_q0_covariance_px2": [[1, 0.5, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]})")
+      << "symmetric";
+  QTest::newRow("covariance negative variance")
+      << QByteArray(R"({"fx_fy_p0_q0_covariance_px2": [[1, 0, 0, 0], [0, -1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]})")
+      << "negative variance";
+  QTest::newRow("correlation beyond 1")
+      << QByteArray(R"({"fx_fy_p0_q0_covariance_px2": [[1, 2, 0, 0], [2, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]})")
+      << "correlation beyond";
+  QTest::newRow("port without refraction") << QByteArray(R"({"port_distance_m": 0.001})") << "has no refraction";
+}
+
+void TestModelFiles::badCameraUncertainty() {
+  QFETCH(QByteArray, uncertainty);
+  QFETCH(QString, expected);
+  QTemporaryDir dir;
+  const std::string path = writeText(dir, "camera.json",
+      R"({"width": 640, "height": 480, "principal_point_px": [320, 240], "focal_px": 700, "uncertainty": )" + uncertainty + "}");
+  const auto camera = loadCameraModel(path);
+  QVERIFY(!camera);
+  const QString message = QString::fromStdString(camera.error());
+  QVERIFY2(message.contains(expected), qPrintable(message));
+  QVERIFY2(message.contains(QString::fromStdString(path)), qPrintable(message));
+}
+
+// position_sigma_m: one deviation for all axes, or one per axis; saved as three.
+void TestModelFiles::ledPositionSigma() {
+  QTemporaryDir dir;
+  const auto uuv = loadUuvModel(writeText(dir, "uuv.json",
+      R"({"leds": [{"id": "a", "position_m": [0.5, 0, 0], "position_sigma_m": 0.002},
+                   {"id": "b", "position_m": [-0.5, 0, 0], "position_sigma_m": [0.001, 0.002, 0.003]},
+                   {"id": "c", "position_m": [0, 0.2, 0]}]})"));
+  QVERIFY2(uuv, uuv.isOk() ? "" : uuv.error().c_str());
+  QCOMPARE(*uuv->leds[0].position_sigma_m, Eigen::Vector3d(0.002, 0.002, 0.002));
+  QCOMPARE(*uuv->leds[1].position_sigma_m, Eigen::Vector3d(0.001, 0.002, 0.003));
+  QVERIFY(!uuv->leds[2].position_sigma_m);
+  const std::string copy = dir.filePath("copy.json").toStdString();
+  QVERIFY(saveUuvModel(copy, uuv.value()));
+  const auto back = loadUuvModel(copy);
+  QVERIFY(back);
+  QCOMPARE(*back->leds[1].position_sigma_m, Eigen::Vector3d(0.001, 0.002, 0.003));
+  QVERIFY(!back->leds[2].position_sigma_m);
+}
+
+void TestModelFiles::badLedPositionSigma_data() {
+  QTest::addColumn<QByteArray>("sigma");
+  QTest::addColumn<QString>("expected");
+  QTest::newRow("negative") << QByteArray("-0.001") << "leds[0]: 'position_sigma_m'";
+  QTest::newRow("negative element") << QByteArray("[0.001, -0.001, 0]") << "'position_sigma_m' element -0.001";
+  QTest::newRow("two elements") << QByteArray("[0.001, 0.001]") << "must have 3 elements";
+  QTest::newRow("string") << QByteArray(R"("1 mm")") << "'position_sigma_m' must be an array";
+}
+
+void TestModelFiles::badLedPositionSigma() {
+  QFETCH(QByteArray, sigma);
+  QFETCH(QString, expected);
+  QTemporaryDir dir;
+  const auto uuv = loadUuvModel(writeText(dir, "uuv.json",
+      R"({"leds": [{"id": "a", "position_m": [0.5, 0, 0], "position_sigma_m": )" + sigma + "}]}"));
+  QVERIFY(!uuv);
+  QVERIFY2(QString::fromStdString(uuv.error()).contains(expected), uuv.error().c_str());
 }
 
 QTEST_GUILESS_MAIN(TestModelFiles)
