@@ -11,6 +11,9 @@ add_executable(docksight-cli
   cli/command_record.cpp
   cli/command_compare.cpp
   cli/command_listen.cpp
+  cli/command_calibrate.cpp
+  cli/calibration_report.cpp
+  cli/calibration_report.hpp
   cli/output_paths.cpp
   cli/output_paths.hpp)
 target_link_libraries(docksight-cli PRIVATE docksight::core)

@@ -5,6 +5,11 @@ add_dependencies(tst_cli docksight-cli docksight_fixture_plugins docksight_detec
   docksight_detector_gradient docksight_identifier_geometry docksight_solver_watt_lsq docksight_source_simulator
   docksight_source_sequence docksight_source_video)
 
+# docksight-cli calibrate on a simulated world whose truth differs from the believed models.
+docksight_add_qtest(tst_calibrate SOURCES tst_calibrate.cpp LABELS calibration)
+add_dependencies(tst_calibrate docksight-cli docksight_detector_threshold docksight_detector_gradient
+  docksight_identifier_geometry docksight_solver_watt_lsq docksight_source_sequence)
+
 # Damaged inputs, outputs that are inputs, a full disk, signals: clear errors, no data lost.
 docksight_add_qtest(tst_bad_input SOURCES tst_bad_input.cpp)
 add_dependencies(tst_bad_input docksight-cli docksight_detector_threshold docksight_detector_gradient
