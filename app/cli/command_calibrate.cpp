@@ -39,6 +39,15 @@ QJsonObject comparableCamera(const core::CameraModel& camera) {
   return json;
 }
 
+// Two UUV models are one LED layout for a calibration when they list the same LEDs at the same
+// positions (names, colours and flash codes do not matter to the fit).
+bool sameLayout(const core::UuvModel& a, const core::UuvModel& b) {
+  if (a.leds.size() != b.leds.size()) return false;
+  for (std::size_t i = 0; i < a.leds.size(); ++i)
+    if (a.leds[i].id != b.leds[i].id || a.leds[i].position_m != b.leds[i].position_m) return false;
+  return true;
+}
+
 // Runs the configuration's detectors (pipeline mode single_frame) on every input and keeps each
 // frame's truth and detections. Errors name the input.
 core::Result<CollectedSequences> collectSequences(const QCommandLineParser& parser, long long frame_limit) {
@@ -71,7 +80,7 @@ core::Result<CollectedSequences> collectSequences(const QCommandLineParser& pars
     } else if (comparableCamera(run.camera()) != comparableCamera(collected.camera)) {
       return core::Status::error(input + ": its camera model differs from " + inputs[0].toStdString() +
                                  "'s; one calibration fits one camera (calibrate each camera on its own)");
-    } else if (core::uuvModelToJson(run.uuv()) != core::uuvModelToJson(collected.uuv)) {
+    } else if (!sameLayout(run.uuv(), collected.uuv)) {
       return core::Status::error(input + ": its UUV model differs from " + inputs[0].toStdString() +
                                  "'s; one calibration fits one LED layout");
     }

@@ -1,6 +1,7 @@
 // camera.json: the JSON parser, then the camera model's field checks. An accepted camera must
 // be usable: its size within the frame limits, and projecting and unprojecting through it must
-// give finite pixels and rays or an explicit "none", never garbage.
+// give finite pixels and rays or an explicit "none", never garbage; its uncertainty (when it has
+// one) validates, and saving it reads back unchanged.
 #include <cmath>
 
 #include "docksight/camera_model.hpp"
@@ -33,5 +34,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const auto& point : points) {
     if (auto pixel = model.project(point)) fuzz::require(pixel->allFinite(), "projected pixels are finite");
   }
+  // A stated uncertainty is a usable one, and what is saved reads back the same.
+  if (model.uncertainty) fuzz::require(!model.uncertainty->validate().has_value(), "an accepted uncertainty validates");
+  const QJsonObject saved = core::cameraModelToJson(model);
+  auto back = core::cameraModelFromJson(saved, "saved camera.json");
+  fuzz::require(back.isOk(), "a saved camera loads back");
+  fuzz::require(core::cameraModelToJson(back.value()) == saved, "a saved camera reads back unchanged");
   return 0;
 }

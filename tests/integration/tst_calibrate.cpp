@@ -75,6 +75,7 @@ class TestCalibrate final : public QObject {
  private Q_SLOTS:
   void initTestCase();
   void recoversTheTrueWorld();
+  void sequencesAreFittedTogether();
   void optionsAreChecked_data();
   void optionsAreChecked();
   void refusesSequencesItCannotUse();
@@ -157,6 +158,42 @@ void TestCalibrate::recoversTheTrueWorld() {
   QVERIFY2(before > 3.0 && after < 0.5, qPrintable(QString("%1 -> %2 px").arg(before).arg(after)));
   QVERIFY(json["residuals_fitted"].toObject()["by_range"].toArray().size() >= 4);
   QVERIFY(json.contains("observations_rejected"));
+}
+
+// Two sequences of one world (another noise seed) go into one fit; the true models beside the
+// second are reported against, never read by the fit.
+void TestCalibrate::sequencesAreFittedTogether() {
+  const QString second = work_.filePath("barge-seed-2");
+  core::SimulationRunOptions options;
+  options.scenario = "barge";
+  options.out_directory = second.toStdString();
+  options.scenario_options.seed = 2;
+  options.scenario_options.depth_m = 5.0;
+  options.scenario_options.frames = 30;
+  options.scenario_options.frames_per_pose = 1;
+  QVERIFY(core::runSimulation(options, trueCamera(), trueUuv()));
+  QVERIFY(core::saveCameraModel((second + "/camera.json").toStdString(), believedCamera()));
+  QVERIFY(core::saveUuvModel((second + "/uuv.json").toStdString(), believedUuv()));
+  QVERIFY(core::saveCameraModel((second + "/truth-camera.json").toStdString(), trueCamera()));
+  QVERIFY(core::saveUuvModel((second + "/truth-uuv.json").toStdString(), trueUuv()));
+
+  const QString report = work_.filePath("two.json");
+  const Run run = runCli({"calibrate", "--input", sequence_, "--input", second, "--camera-out",
+                          work_.filePath("two-camera.json"), "--json", report});
+  QVERIFY2(run.exited && run.exit_code == 0, run.err.constData());
+  const QJsonObject json = readJson(report);
+  QCOMPARE(json["inputs"].toArray().size(), 2);
+  QVERIFY(json["frames_with_truth"].toInt() > 30);
+  const auto one = runCli({"calibrate", "--input", sequence_, "--camera-out", work_.filePath("one-camera.json"),
+                           "--json", work_.filePath("one.json")});
+  QVERIFY(one.exit_code == 0);
+  QCOMPARE(json["frames_with_truth"].toInt(), readJson(work_.filePath("one.json"))["frames_with_truth"].toInt() + 30);
+  const auto camera = core::loadCameraModel(work_.filePath("two-camera.json").toStdString());
+  QVERIFY(camera);
+  QVERIFY(std::abs(camera->fx_px / trueCamera().fx_px - 1.0) < 0.002);
+  QVERIFY2(run.out.contains("Against the true models of " + second.toUtf8()), run.out.constData());
+  QVERIFY(run.out.contains("fitted-true"));
+  QVERIFY(run.out.contains("calibration constant: believed -0.990 %"));
 }
 
 void TestCalibrate::optionsAreChecked_data() {

@@ -319,6 +319,7 @@ void TestCli::helpListsCommands() {
   const Run run = runCli({"--help"});
   QCOMPARE(run.exit_code, 0);
   QVERIFY(run.out.contains("plugins"));
+  QVERIFY(run.out.contains("calibrate"));
   QVERIFY(run.out.contains("Usage: docksight-cli"));
   const Run none = runCli({});
   QCOMPARE(none.exit_code, 2);
