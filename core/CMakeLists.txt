@@ -9,6 +9,7 @@ add_library(docksight_core SHARED
   src/calibration/checkerboard_views.cpp
   src/calibration/pinhole_fit.cpp
   src/calibration/refractive_fit.cpp
+  src/camera_uncertainty.cpp
   src/config.cpp
   src/cli_options.cpp
   src/detection.cpp
@@ -75,3 +76,4 @@ add_subdirectory(src/simulator)
 add_subdirectory(src/detection)
 add_subdirectory(src/pose)
 add_subdirectory(src/tracking)
+add_subdirectory(src/calibration)

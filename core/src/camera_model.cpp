@@ -192,6 +192,11 @@ std::optional<std::string> CameraModel::validate() const {
                std::abs(refraction->tilt_nu_rad) <= degToRad(kMaxPortTilt_deg)))
       why << "port tilt must be finite and within +-" << kMaxPortTilt_deg << " deg";
   }
+  if (why.tellp() == 0 && uncertainty) {
+    if (auto problem = uncertainty->validate()) why << *problem;
+    else if (uncertainty->port_distance_m && !refraction)
+      why << "uncertainty port_distance_m is given but the camera has no refraction";
+  }
   if (why.tellp() == 0) return std::nullopt;
   return why.str();
 }

@@ -56,6 +56,8 @@ std::optional<std::string> UuvModel::validate() const {
     if (!(std::abs(led.apparent_centre_m_per_rad) <= kMaxApparentCentreShift_m_per_rad))
       return "LED '" + led.id + "' apparent centre shift must be finite and within +-" +
              std::to_string(kMaxApparentCentreShift_m_per_rad) + " m/rad";
+    if (led.position_sigma_m && !(led.position_sigma_m->allFinite() && led.position_sigma_m->minCoeff() >= 0.0))
+      return "LED '" + led.id + "' position_sigma_m must be finite deviations >= 0";
     for (char bit : led.flash_code)
       if (bit != '0' && bit != '1') return "LED '" + led.id + "' flash code must contain only 0 and 1";
   }

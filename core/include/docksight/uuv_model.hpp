@@ -30,6 +30,9 @@ struct Led final {
   // towards the camera (negative: away from it). Zero: a point at position_m. Only the
   // renderer uses it; the solvers take the LED at position_m.
   double apparent_centre_m_per_rad = 0.0;
+  // 1-sigma uncertainty of position_m per body axis (a survey's or a calibration's); empty:
+  // unknown.
+  std::optional<Eigen::Vector3d> position_sigma_m;
 
   bool isOnInFrame(long long frame_index) const;
 };
