@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "docksight/pose/model_uncertainty.hpp"
+
 namespace docksight::core {
 
 std::vector<Correspondence> correspondencesFor(const std::vector<Detection>& detections,
@@ -38,7 +40,15 @@ std::optional<PoseSolution> SolverStage::solve(const std::vector<Detection>& det
     log.event("solver " + solver_.id + ": " + solved.error());
     return std::nullopt;
   }
-  return std::move(solved).value();
+  PoseSolution solution = std::move(solved).value();
+  // A calibration that states its own uncertainty widens every pose's covariance by what that
+  // uncertainty moves the pose (the solver saw only the pixel noise).
+  if (solution.valid && !solution.homing_only && solution.covariance && hasModelUncertainty(camera_, uuv_)) {
+    auto model = modelPoseCovariance(camera_, uuv_, input.correspondences, solution.pose);
+    if (model) *solution.covariance += model.value();
+    else log.event("solver " + solver_.id + ": " + model.error());
+  }
+  return solution;
 }
 
 }  // namespace docksight::core

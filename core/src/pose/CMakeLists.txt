@@ -13,4 +13,5 @@ target_sources(docksight_core PRIVATE
   led_visibility.cpp
   pose_error_statistics.cpp
   pose_consistency.cpp
+  model_uncertainty.cpp
 )
