@@ -122,9 +122,11 @@ bool parsePositive(const QCommandLineParser& parser, const char* name, double& v
 }  // namespace
 
 int runCalibrateCommand(const QStringList& arguments) {
-  // The checkerboard calibration has options of its own (command_calibrate_checkerboard.cpp).
+  // The checkerboard calibration has options of its own (command_calibrate_checkerboard.cpp); its
+  // board options alone also go there, so that a forgotten --checkerboard is named as such.
   for (const QString& argument : arguments)
-    if (argument == "--checkerboard" || argument.startsWith("--checkerboard=")) return runCheckerboardCalibrationCommand(arguments);
+    for (const char* own : {"--checkerboard", "--pattern", "--square-mm"})
+      if (argument == own || argument.startsWith(QString(own) + "=")) return runCheckerboardCalibrationCommand(arguments);
   QCommandLineParser parser;
   parser.setApplicationDescription(
       "Fit the camera model (and the LED positions) to sequences with truth.csv: the detections are paired with\n"
