@@ -1,7 +1,7 @@
 #include "docksight/calibration/checkerboard_pattern.hpp"
 
+#include <cctype>
 #include <cmath>
-#include <regex>
 
 #include "docksight/io/json_file.hpp"
 
@@ -44,13 +44,32 @@ std::string CheckerboardPattern::patternText() const { return std::to_string(col
 
 Result<CheckerboardPattern> checkerboardPatternFrom(const std::string& pattern_text, double square_mm,
                                                     const std::string& option) {
-  static const std::regex kForm(R"(^\s*(\d{1,3})\s*[xX]\s*(\d{1,3})\s*$)");
-  std::smatch match;
-  if (!std::regex_match(pattern_text, match, kForm))
+  // COLUMNSxROWS: one to three digits each, around an x or X, spaces allowed around them.
+  // (Parsed by hand: std::regex trips the sanitizer build's uninitialised-use warning.)
+  const auto digits = [&pattern_text](std::size_t& at, int& value) {
+    while (at < pattern_text.size() && std::isspace(static_cast<unsigned char>(pattern_text[at]))) ++at;
+    const std::size_t start = at;
+    value = 0;
+    while (at < pattern_text.size() && std::isdigit(static_cast<unsigned char>(pattern_text[at])) && at - start < 4) {
+      value = value * 10 + (pattern_text[at] - '0');
+      ++at;
+    }
+    const std::size_t count = at - start;
+    while (at < pattern_text.size() && std::isspace(static_cast<unsigned char>(pattern_text[at]))) ++at;
+    return count >= 1 && count <= 3;
+  };
+  std::size_t at = 0;
+  int columns = 0, rows = 0;
+  bool well_formed = digits(at, columns) && at < pattern_text.size() && (pattern_text[at] == 'x' || pattern_text[at] == 'X');
+  if (well_formed) {
+    ++at;
+    well_formed = digits(at, rows) && at == pattern_text.size();
+  }
+  if (!well_formed)
     return Status::error(option + " must be COLUMNSxROWS of inner corners (e.g. 9x6), got '" + pattern_text + "'");
   CheckerboardPattern pattern;
-  pattern.columns = std::stoi(match[1].str());
-  pattern.rows = std::stoi(match[2].str());
+  pattern.columns = columns;
+  pattern.rows = rows;
   pattern.square_m = square_mm / 1000.0;
   if (auto why = pattern.validate()) return Status::error(option + ": " + *why);
   return pattern;
