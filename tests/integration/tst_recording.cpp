@@ -101,10 +101,10 @@ void TestRecording::replayGivesTheSameResults() {
 
   // With other settings the replay differs, and compare says how.
   const QString other = work_.filePath("other.csv");
-  const QString config = work_.filePath("shorter-persistence.json");
+  const QString config = work_.filePath("other-acquisition.json");
   QFile config_file(config);
   QVERIFY(config_file.open(QIODevice::WriteOnly));
-  config_file.write(R"({"parameters": {"tracker": {"persistence_s": 1.0}}})");
+  config_file.write(R"({"parameters": {"tracker": {"persistence_s": 1.0, "model_fit_min_leds": 0}}})");
   config_file.close();
   const Run changed = runCli({"process", "--input", recording_, "--out", other, "--config", config});
   QVERIFY2(changed.exit_code == 0, changed.err.constData());

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 
 #include "detection_stage.hpp"
 #include "docksight/detection/fusion.hpp"
@@ -342,7 +344,7 @@ FrameResult Pipeline::processMissingFrame(const std::string& why, std::int64_t t
   // that time passed without LEDs.
   if (!result.single_frame) {
     try {
-      track(static_cast<double>(time_ns) * 1e-9, last_exposure_us_, last_exposure_known_, last_image_size_, result,
+      track(nullptr, static_cast<double>(time_ns) * 1e-9, last_exposure_us_, last_exposure_known_, last_image_size_, result,
             log);
     } catch (const std::exception& e) {
       result.events.push_back(std::string("tracking without a frame failed: ") + e.what());
@@ -379,7 +381,7 @@ void Pipeline::runStages(const FramePtr& frame, FrameResult& result) {
   if (single_frame) {
     identification_->reset();  // a single frame is identified on its own
   } else {
-    track(frame->timestamp_s(), frame->exposure_us, frame->exposure_known, frame->image.size(), result, log);
+    track(frame.get(), frame->timestamp_s(), frame->exposure_us, frame->exposure_known, frame->image.size(), result, log);
   }
   IdentifierInput identification;
   identification.frame = frame.get();
@@ -390,6 +392,7 @@ void Pipeline::runStages(const FramePtr& frame, FrameResult& result) {
   identification.sequence = !single_frame;
   result.identities = identification_->identify(std::move(identification), log);
   result.measurement = solving_->solve(result.detections, result.identities, priorPose(), log);
+  if (!single_frame) rejectThreeLedJump(frame->timestamp_s(), result);
   if (!single_frame) {
     result.estimate = filtering_->filter(frame->timestamp_ns, result.measurement, log);
     if (result.measurement && result.measurement->valid && !result.measurement->homing_only) {
@@ -442,8 +445,8 @@ DetectorInput Pipeline::detectorInputFor(const Frame& frame) const {
 
 // Track: the tracker's state, its confirmed LEDs and what it asks for next (windows, exposure,
 // the stage schedule's parameters).
-void Pipeline::track(double frame_time_s, double applied_exposure_us, bool exposure_known, cv::Size image_size,
-                     FrameResult& result, StageLog& log) {
+void Pipeline::track(const Frame* frame, double frame_time_s, double applied_exposure_us, bool exposure_known,
+                     cv::Size image_size, FrameResult& result, StageLog& log) {
   TrackerOutput tracked;
   {
     auto timer = log.time("track");
@@ -464,6 +467,9 @@ void Pipeline::track(double frame_time_s, double applied_exposure_us, bool expos
         frame_time_s - search_pose_time_s_ <= settings_.search_pose_max_age_s)
       input.expected_led_px = expectedLedPixels(*search_pose_, components_.uuv, components_.camera,
                                                 settings_.search_hull_margin_m, settings_.search_image_margin_px);
+    input.fit_model = [this, frame, &result](const std::vector<std::size_t>& candidates) {
+      return fitModel(frame, result, candidates);
+    };
     tracked = tracker_->update(input);
   }
   result.state = tracked.state;
@@ -485,6 +491,50 @@ void Pipeline::track(double frame_time_s, double applied_exposure_us, bool expos
     filtering_->reset();
   }
   last_state_ = tracked.state;
+}
+
+void Pipeline::rejectThreeLedJump(double frame_time_s, FrameResult& result) const {
+  auto& measurement = result.measurement;
+  if (!measurement || !measurement->valid || measurement->homing_only || measurement->n_leds != 3 || !search_pose_)
+    return;
+  const double age_s = std::max(0.0, frame_time_s - search_pose_time_s_);
+  const double allowed_m = settings_.three_led_max_jump_fraction * search_pose_->range_m() +
+                           settings_.three_led_max_speed_m_s * age_s;
+  const double jump_m = (measurement->pose.position_m - search_pose_->position_m).norm();
+  if (jump_m <= allowed_m) return;
+  measurement->valid = false;
+  std::ostringstream message;
+  message << std::fixed << std::setprecision(2) << "three-LED pose " << jump_m
+          << " m from the last pose of four or more LEDs (" << age_s << " s before; at most " << allowed_m
+          << " m): a wrong root or identity, not used";
+  measurement->message = message.str();
+  result.events.push_back("frame " + std::to_string(result.sequence) + ": " + measurement->message);
+}
+
+ModelFit Pipeline::fitModel(const Frame* frame, const FrameResult& result, const std::vector<std::size_t>& candidates) {
+  static const std::vector<Track> kNoTracks;
+  // The attempt's events and timings are not the frame's: it runs on every searching frame and
+  // is timed within "track".
+  FrameResult scratch;
+  StageLog log(scratch);
+  IdentifierInput identification;
+  identification.frame = frame;
+  identification.detections = &result.detections;
+  identification.candidates = candidates;
+  identification.tracks = &kNoTracks;
+  identification.sequence = true;
+  const std::vector<LedIdentity> identities = identification_->identify(std::move(identification), log);
+  // A failed attempt must not bias the next; a successful one is identified again in Tracking.
+  identification_->reset();
+  ModelFit fit;
+  const std::optional<PoseSolution> solution = solving_->solve(result.detections, identities, std::nullopt, log);
+  if (!solution || !solution->valid || solution->homing_only) return fit;
+  fit.reprojection_rms_px = solution->reprojection_rms_px;
+  fit.range_m = solution->pose.range_m();
+  fit.ambiguous = solution->ambiguous ||
+                  std::any_of(identities.begin(), identities.end(), [](const LedIdentity& id) { return id.ambiguous; });
+  for (const auto& identity : identities) fit.detection_indices.push_back(identity.detection_index);
+  return fit;
 }
 
 // Which detections may be LEDs: in Tracking mode the confirmed tracks seen this frame, and only

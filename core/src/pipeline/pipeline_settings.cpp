@@ -17,6 +17,11 @@ const ParameterBinder<PipelineSettings>& pipelineParameterBinder() {
       Declare::real("search_pose_max_age_s", &PipelineSettings::search_pose_max_age_s, 0.5, 0.0, 60.0, "s",
                     "active search: the last 6-DOF pose predicts where the LEDs are for this long after it was "
                     "solved (0: off)"),
+      Declare::real("three_led_max_jump_fraction", &PipelineSettings::three_led_max_jump_fraction, 0.1, 0.0, 10.0, "",
+                    "a three-LED pose further than this fraction of the range from the last pose of four or more "
+                    "LEDs (plus three_led_max_speed_m_s times its age) is a wrong root or identity: not valid"),
+      Declare::real("three_led_max_speed_m_s", &PipelineSettings::three_led_max_speed_m_s, 2.0, 0.0, 1000.0, "m/s",
+                    "the fastest the UUV and camera close or part, for the three-LED check"),
       Declare::integer("search_min_leds", &PipelineSettings::search_min_leds, 4, 3, 64, "LEDs",
                        "active search: only a pose solved from at least this many LEDs, and not ambiguous, predicts "
                        "where the LEDs are (three fit a wrong P3P root exactly, which would then vouch for wrong "

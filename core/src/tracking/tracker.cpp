@@ -396,18 +396,7 @@ void Tracker::confirmTracks(Step& step) {
   for (auto& led : associator_.tracks()) {
     if (confirmed >= cap) break;
     if (led.track.confirmed || led.track.consecutive_misses > 0) continue;
-    // "Staying put" allows the slow drift of a UUV holding station far away (its sway moves the
-    // image a few px/s), not the faster crossing of marine life.
-    const double allowed_drift_px =
-        settings_.acquire_drift_px + settings_.acquire_drift_speed_px_s * led.persistedS(step.now_s);
-    if (!group_rule && distance(led.last_measured_px, led.first_position_px) > allowed_drift_px) {
-      // It left its spot: it must stay put for the whole persistence time from here.
-      led.first_position_px = led.last_measured_px;
-      led.track.first_seen_s = step.now_s;
-      led.track.hits = 1;
-      led.track.age_frames = 0;
-      continue;
-    }
+    if (!group_rule && restartIfMoved(led, step.now_s)) continue;
     // Where the pose predicts an LED no tracked LED covers, the pose vouches for the newcomer.
     const bool predicted = group_rule && atFreeExpectedPosition(step, led);
     const double persistence_s = predicted ? settings_.search_persistence_s : settings_.persistence_s;
@@ -451,8 +440,82 @@ std::size_t Tracker::confirmedSeenFor(double now_s, double duration_s) const {
       }));
 }
 
+bool Tracker::restartIfMoved(TrackedLed& led, double now_s) const {
+  // "Staying put" allows the slow drift of a UUV holding station far away (its sway moves the
+  // image a few px/s), not the faster crossing of marine life.
+  const double allowed_drift_px = settings_.acquire_drift_px + settings_.acquire_drift_speed_px_s * led.persistedS(now_s);
+  if (distance(led.last_measured_px, led.first_position_px) <= allowed_drift_px) return false;
+  // It left its spot: it must stay put for the whole persistence time from here.
+  led.first_position_px = led.last_measured_px;
+  led.track.first_seen_s = now_s;
+  led.track.hits = 1;
+  led.track.age_frames = 0;
+  return true;
+}
+
+bool Tracker::confirmByModelFit(Step& step) {
+  if (!step.input.fit_model || settings_.model_fit_min_leds == 0) return false;
+  std::vector<TrackedLed*> ready;
+  for (auto& led : associator_.tracks()) {
+    const int index = led.track.detection_index;
+    if (index < 0 || static_cast<std::size_t>(index) >= step.detections.size() || led.track.consecutive_misses > 0 ||
+        led.track.confirmed)
+      continue;
+    // A light crossing the image is never offered: the fit must not take it for the LED whose
+    // place it happens to pass.
+    if (restartIfMoved(led, step.now_s)) continue;
+    if (led.persistedS(step.now_s) < settings_.model_fit_persistence_s ||
+        led.hitFraction() < settings_.min_hit_fraction)
+      continue;
+    ready.push_back(&led);
+  }
+  if (ready.size() < settings_.model_fit_min_leds) return false;
+  // The most certain first. A layout must explain most of what it is given (a few LED-like
+  // points picked out of many fit some pose by chance), so the fit is tried on as many as the
+  // model has LEDs, then with two more for an LED outranked by clutter.
+  const auto certainty = [&](const TrackedLed* led) {
+    return step.detections[static_cast<std::size_t>(led->track.detection_index)].certainty;
+  };
+  std::stable_sort(ready.begin(), ready.end(),
+                   [&](const TrackedLed* a, const TrackedLed* b) { return certainty(a) > certainty(b); });
+  const std::size_t led_count = std::max<std::size_t>(settings_.model_fit_min_leds, step.input.led_count);
+  ModelFit fit;
+  std::vector<TrackedLed*> fitted;
+  std::size_t offered = 0;
+  for (const std::size_t cap : {led_count, led_count + 2}) {
+    const std::size_t count = std::min(cap, ready.size());
+    if (count <= offered) break;  // no more to offer
+    offered = count;
+    std::vector<std::size_t> indices;
+    indices.reserve(count);
+    for (std::size_t i = 0; i < count; ++i) indices.push_back(static_cast<std::size_t>(ready[i]->track.detection_index));
+    fit = step.input.fit_model(indices);
+    if (fit.ambiguous || !(fit.reprojection_rms_px <= settings_.model_fit_max_rms_px)) continue;
+    fitted.clear();
+    for (std::size_t i = 0; i < count; ++i) {
+      const auto index = static_cast<std::size_t>(ready[i]->track.detection_index);
+      if (std::find(fit.detection_indices.begin(), fit.detection_indices.end(), index) != fit.detection_indices.end())
+        fitted.push_back(ready[i]);
+    }
+    if (fitted.size() >= settings_.model_fit_min_leds) break;
+  }
+  if (fitted.size() < settings_.model_fit_min_leds) return false;
+  double persisted_s = std::numeric_limits<double>::infinity();
+  for (TrackedLed* led : fitted) {
+    led->track.confirmed = true;
+    persisted_s = std::min(persisted_s, led->persistedS(step.now_s));
+  }
+  transition(step, TrackerState::Tracking,
+             plural(fitted.size(), "track") + " fit the UUV model after " + fixed(persisted_s, 1) +
+                 " s (reprojection RMS " + fixed(fit.reprojection_rms_px, 2) + " px, range " + fixed(fit.range_m, 1) +
+                 " m)");
+  updateWatchedBlob();
+  return true;
+}
+
 void Tracker::handleAcquiring(Step& step) {
   associate(step);
+  if (confirmByModelFit(step)) return;
   confirmTracks(step);
   const std::size_t confirmed = associator_.confirmedCount();
   if (confirmed >= settings_.acquire_min_tracks) {

@@ -42,6 +42,12 @@ const ParameterBinder<TrackerSettings>& trackerParameterBinder() {
                     "plus this much per second it has persisted: the slow drift of a UUV holding station"),
       Declare::integer("acquire_min_tracks", &TrackerSettings::acquire_min_tracks, 1, 1, 1000, "",
                     "confirmed tracks needed to enter Tracking"),
+      Declare::real("model_fit_persistence_s", &TrackerSettings::model_fit_persistence_s, 0.5, 0.0, 600.0, "s",
+                    "in Acquiring, tentative tracks seen this long (and in min_hit_fraction of their frames) are tried against the UUV model"),
+      Declare::integer("model_fit_min_leds", &TrackerSettings::model_fit_min_leds, 4, 0, 1000, "",
+                    "that many of them identified and solved as the UUV model: confirmed at once, Tracking (0: off; 3 LEDs fit any triangle, so at least 4 is what vouches)"),
+      Declare::real("model_fit_max_rms_px", &TrackerSettings::model_fit_max_rms_px, 1.0, 0.0, 1000.0, "px",
+                    "the model fit's reprojection RMS must be at most this, and the pose unambiguous"),
       // Tracking
       Declare::real("min_certainty", &TrackerSettings::min_certainty, 0.35, 0.0, 1.0, "",
                     "minimum certainty for a new track in Tracking (raised from Acquiring's)"),

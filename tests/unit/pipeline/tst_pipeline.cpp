@@ -219,6 +219,14 @@ Configuration configurationWith(const char* schedule_json = nullptr) {
   return configuration;
 }
 
+// Without model-vouched acquisition: its cold identify-and-solve attempts before Tracking are
+// the tracker's rule (tst_model_fit_acquisition); these tests count the Tracking flow's calls.
+Configuration configurationWithoutModelFit() {
+  Configuration configuration = configurationWith();
+  configuration.parameters["tracker"]["model_fit_min_leds"] = 0;
+  return configuration;
+}
+
 const char* kGainSchedule = R"({"by": "separation_px", "stages": [
     {"until": 1000, "parameters": {"fake-detector.gain": 5}}, {"parameters": {"fake-detector.gain": 6}}]})";
 
@@ -290,7 +298,7 @@ class TestPipeline final : public QObject {
 
   // Tracking: identification and the solver get the previous pose; the filter sees every frame.
   void trackingPassesThePreviousPose() {
-    Rig rig(configurationWith());
+    Rig rig(configurationWithoutModelFit());
     QVERIFY(rig.runToTracking());
     const int frames_before = static_cast<int>(rig.next_frame);
     for (int i = 0; i < 10; ++i) rig.step();
@@ -435,7 +443,7 @@ class TestPipeline final : public QObject {
 
   // Leaving Tracking: the next pose is a cold start; identifier and filter forget.
   void leavingTrackingResetsTheHistory() {
-    Rig rig(configurationWith());
+    Rig rig(configurationWithoutModelFit());
     QVERIFY(rig.runToTracking());
     rig.step();
     rig.visible = false;

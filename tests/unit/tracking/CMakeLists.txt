@@ -5,3 +5,4 @@ docksight_add_qtest(tst_band_exposure_controller SOURCES tst_band_exposure_contr
 docksight_add_qtest(tst_track_associator SOURCES tst_track_associator.cpp tracking_test_support.hpp LABELS tracking)
 docksight_add_qtest(tst_roi_builder SOURCES tst_roi_builder.cpp LABELS tracking)
 docksight_add_qtest(tst_tracker SOURCES tst_tracker.cpp tracking_test_support.hpp LABELS tracking)
+docksight_add_qtest(tst_model_fit_acquisition SOURCES tst_model_fit_acquisition.cpp tracking_test_support.hpp LABELS tracking)

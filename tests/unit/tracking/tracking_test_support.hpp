@@ -2,6 +2,7 @@
 // Synthetic detection lists and a driver that plays frames through a Tracker over frame time,
 // applying its exposure commands the way a camera would.
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,7 @@ class TrackerDriver final {
   bool exposure_known = true;       // false: a video file, exposure_us means nothing
   std::size_t led_count = 5;
   std::vector<cv::Point2d> expected_led_px;  // where "the pose" puts the LEDs (active search)
+  std::function<core::ModelFit(const std::vector<std::size_t>&)> fit_model;  // model-vouched acquisition
   std::vector<std::string> events;  // all events so far
   std::vector<double> commands_us;  // every command emitted
 
@@ -68,6 +70,7 @@ class TrackerDriver final {
     input.led_count = led_count;
     input.image_size_px = cv::Size(696, 520);
     input.expected_led_px = expected_led_px;
+    input.fit_model = fit_model;
     core::TrackerOutput output = tracker.update(input);
     events.insert(events.end(), output.events.begin(), output.events.end());
     if (output.exposure_command_us) {

@@ -43,6 +43,7 @@ class OutputStage;
 class ParameterOwnerTable;
 class StageLog;
 struct FusionParameters;
+struct ModelFit;
 
 enum class ExposureMode { Auto = 1, Manual };
 
@@ -156,8 +157,14 @@ class Pipeline final {
   bool acquire(const FramePtr& frame, FrameResult& result) const;
   void runStages(const FramePtr& frame, FrameResult& result);
   DetectorInput detectorInputFor(const Frame& frame) const;
-  void track(double frame_time_s, double applied_exposure_us, bool exposure_known, cv::Size image_size,
-             FrameResult& result, StageLog& log);
+  void track(const Frame* frame, double frame_time_s, double applied_exposure_us, bool exposure_known,
+             cv::Size image_size, FrameResult& result, StageLog& log);
+  // Model-vouched acquisition: identifies and solves `candidates` (indices into the result's
+  // detections) as the UUV model, cold, leaving no identification history behind.
+  ModelFit fitModel(const Frame* frame, const FrameResult& result, const std::vector<std::size_t>& candidates);
+  // A three-LED pose far from the last pose of four or more LEDs is made invalid (a wrong P3P
+  // root or identity); the reason is an event.
+  void rejectThreeLedJump(double frame_time_s, FrameResult& result) const;
   std::vector<std::size_t> identificationCandidates(const FrameResult& result) const;
   std::optional<Pose> priorPose() const;
 

@@ -18,6 +18,11 @@ struct PipelineSettings final {
   // Active search (the tracker's search_* parameters say how a predicted LED is taken): which
   // pose may predict the LEDs and which LEDs it predicts.
   double search_pose_max_age_s{};
+  // A three-LED pose (P3P has up to four roots, and a wrong identity fits exactly) is kept only
+  // near the last pose of four or more LEDs: within this fraction of its range plus the distance
+  // the UUV can travel since at three_led_max_speed_m_s.
+  double three_led_max_jump_fraction{};
+  double three_led_max_speed_m_s{};
   std::size_t search_min_leds{};
   double search_hull_margin_m{};
   double search_image_margin_px{};

@@ -9,6 +9,14 @@
 // - Acquiring: exposure held, minimum certainty lowered (acquiring_min_certainty); a candidate
 //   seen in at least min_hit_fraction of frames for persistence_s, within acquire_drift_px of
 //   where it appeared, is confirmed; acquire_min_tracks confirmed tracks: Tracking.
+// - Model-vouched acquisition (Acquiring, when the caller gives fit_model):
+//   tentative tracks seen for model_fit_persistence_s are handed to fit_model (identification
+//   and the solver); when at least model_fit_min_leds of them are identified as the UUV model
+//   with an unambiguous pose of reprojection RMS at most model_fit_max_rms_px, they are
+//   confirmed at once and the tracker goes to Tracking. Clutter and a passing fish do not fit
+//   a rigid layout of four or more LEDs, so the geometry does what the long wait does without it.
+//   Not in Initializing: Tracking begun mid-descent starts at an exposure several times too long
+//   for the exposure controller to recover (measured: lost tracks, wrong three-LED poses).
 // - Tracking: confirmed tracks are reported; new tracks need min_certainty, persistence and
 //   motion consistent with the tracked LEDs (a distractor crossing the image is not), up to the
 //   UUV model's LED count; jumps outside the gates are rejected; exposure control runs on the
@@ -21,6 +29,7 @@
 //   the last positions wait with a growing gate; confirmed tracks seen again for reacquire_s (or
 //   new ones confirmed as in Acquiring): Tracking; lost_timeout_s: Initializing.
 #include <cstddef>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -41,6 +50,15 @@
 
 namespace docksight::core {
 
+// What fit_model found for the detections it was given: those identified as model LEDs and the
+// pose's quality. No pose: detection_indices empty.
+struct ModelFit final {
+  std::vector<std::size_t> detection_indices;
+  double reprojection_rms_px = 0.0;
+  double range_m = 0.0;
+  bool ambiguous = false;
+};
+
 struct TrackerInput final {
   double frame_time_s = 0.0;                          // frame time, not wall time
   const std::vector<Detection>* detections = nullptr; // fused, best first, this frame
@@ -54,6 +72,9 @@ struct TrackerInput final {
   // Active search: where the last pose puts the model's LEDs in this frame (those the pose
   // says are clearly visible); empty when there is no recent pose. Used in Tracking only.
   std::vector<cv::Point2d> expected_led_px;
+  // Model-vouched acquisition: identifies and solves the given detections (indices into
+  // `detections`) as the UUV model. Unset: that rule is off.
+  std::function<ModelFit(const std::vector<std::size_t>&)> fit_model;
 };
 
 struct TrackerOutput final {
@@ -108,6 +129,11 @@ class Tracker final {
   void handleLost(Step& step);
   void associate(Step& step);
   void confirmTracks(Step& step);
+  // The persistence rule's "stays put": a track that left the spot it appeared at (beyond
+  // acquire_drift_px + acquire_drift_speed_px_s x its age) starts again from where it is; true then.
+  bool restartIfMoved(TrackedLed& led, double now_s) const;
+  // Model-vouched acquisition; true when it confirmed tracks and went to Tracking.
+  bool confirmByModelFit(Step& step);
   bool consistentWithGroup(const TrackedLed& candidate) const;
   // True when `candidate` lies where the pose predicts an LED that no confirmed LED seen this
   // frame covers.

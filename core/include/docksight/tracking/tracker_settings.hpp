@@ -30,6 +30,12 @@ struct TrackerSettings final {
   double acquire_drift_px{};
   double acquire_drift_speed_px_s{};
   std::size_t acquire_min_tracks{};
+  // Model-vouched acquisition (Acquiring): tentative tracks that fit the UUV
+  // model together are confirmed at once; the model's geometry, not a long wait, tells LEDs
+  // from clutter.
+  double model_fit_persistence_s{};
+  std::size_t model_fit_min_leds{};
+  double model_fit_max_rms_px{};
   // Tracking.
   double min_certainty{};
   double gate_px{};
