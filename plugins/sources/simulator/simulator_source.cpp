@@ -7,6 +7,7 @@
 
 #include "docksight/io/model_files.hpp"
 #include "docksight/simulator/exposure_motion.hpp"
+#include "docksight/simulator/true_world.hpp"
 #include "plugin_metadata.hpp"
 
 namespace docksight::plugins::simulator {
@@ -43,6 +44,7 @@ const core::ParameterBinder<SimulatorSettings>& simulatorParameterBinder() {
                                                 {"ambient", &S::ambient},
                                                 {"distractors", &S::distractors},
                                                 {"start_range_m", &S::start_range_m},
+                                                {"approach_speed_mps", &S::approach_speed_mps},
                                                 {"pilot_surge_mps", &S::pilot_surge_mps},
                                                 {"pilot_sway_mps", &S::pilot_sway_mps},
                                                 {"pilot_heave_mps", &S::pilot_heave_mps},
@@ -61,7 +63,9 @@ const core::ParameterBinder<SimulatorSettings>& simulatorParameterBinder() {
                                                 {"exposure_us", &S::exposure_us},
                                                 {"gain_db", &S::gain_db},
                                                 {"camera", &S::camera},
-                                                {"uuv_model", &S::uuv_model}});
+                                                {"uuv_model", &S::uuv_model},
+                                                {"error_budget", &S::error_budget},
+                                                {"world_seed", &S::world_seed}});
   return binder;
 }
 
@@ -101,6 +105,7 @@ core::ScenarioOptions SimulatorSource::scenarioOptions() const {
   options.ambient_scale = overrideOf(settings_.ambient);
   options.distractor_count = settings_.distractors;
   options.start_range_m = overrideOf(settings_.start_range_m);
+  options.approach_speed_mps = overrideOf(settings_.approach_speed_mps);
   if (settings_.sun_glare) options.sun_glare = true;
   if (settings_.flashing) options.flashing = true;
   return options;
@@ -131,6 +136,8 @@ Status SimulatorSource::configure(const core::ParameterSet& parameters) {
       return Status::error(std::string(kPluginId) + ": 'camera' cannot change while the source is open");
     if (next->uuv_model != settings_.uuv_model)
       return Status::error(std::string(kPluginId) + ": 'uuv_model' cannot change while the source is open");
+    if (next->error_budget != settings_.error_budget || next->world_seed != settings_.world_seed)
+      return Status::error(std::string(kPluginId) + ": 'error_budget' and 'world_seed' cannot change while the source is open");
   }
   const SimulatorSettings previous = settings_;
   settings_ = std::move(next).value();
@@ -213,9 +220,22 @@ Status SimulatorSource::open() {
   if (!models) return models.status();
   const auto& [camera, uuv] = models.value();
   const std::string& camera_name = settings_.camera;
+  // What is rendered: the believed models, or a true world drawn around them from the budget.
+  core::TrueWorld world{camera, uuv, {}};
+  std::optional<core::ErrorBudget> budget;
+  if (settings_.error_budget != "none") {
+    auto loaded = core::loadErrorBudget(settings_.error_budget);
+    if (!loaded) return Status::error("simulator: error_budget: " + loaded.error());
+    if (auto why = camera.validate()) return Status::error("simulator: camera model: " + *why);
+    if (auto why = uuv.validate()) return Status::error("simulator: UUV model: " + *why);
+    auto drawn = core::drawTrueWorld(camera, uuv, loaded.value(), static_cast<std::uint64_t>(settings_.world_seed));
+    if (!drawn) return Status::error("simulator: error_budget " + settings_.error_budget + ": " + drawn.error());
+    world = std::move(drawn).value();
+    budget = std::move(loaded).value();
+  }
   std::unique_ptr<core::SceneRenderer> renderer;
   try {
-    renderer = std::make_unique<core::SceneRenderer>(camera, uuv);
+    renderer = std::make_unique<core::SceneRenderer>(world.camera, world.uuv);
   } catch (const std::exception& e) {  // e.g. no memory for a camera this large
     return Status::error(std::string("simulator: cannot set up the renderer: ") + e.what());
   }
@@ -225,6 +245,7 @@ Status SimulatorSource::open() {
   camera_ = camera;
   uuv_ = uuv;
   renderer_ = std::move(renderer);
+  budget_ = std::move(budget);
   next_index_ = 0;
   sequence_ = 0;
   loop_offset_ns_ = 0;
@@ -266,7 +287,8 @@ Result<core::FramePtr> SimulatorSource::grab() {
   auto sample = nextSample(frame_period_ns);
   if (!sample) return sample.status();
   core::RenderRequest request;
-  request.pose = sample->pose;
+  const std::uint64_t world_seed = static_cast<std::uint64_t>(settings_.world_seed);
+  request.pose = budget_ ? core::vibratedPose(sample->pose, *budget_, world_seed, sequence_) : sample->pose;
   request.conditions = sample->conditions;
   request.exposure_us = exposureForNextFrame();
   request.gain_db = gain_db_;
@@ -289,6 +311,13 @@ Result<core::FramePtr> SimulatorSource::grab() {
     return Status::error("simulator: frame " + std::to_string(sequence_) + " cannot be rendered: " + e.what());
   }
   if (!frame) return frame.status();
+  if (budget_ && frame->truth) {
+    // The truth is the scenario's pose: a vibrating camera's turn is an error of the tracker's
+    // view, and the simulator needs no surveyed reference (the budget's reference_truth part).
+    auto truth = std::make_shared<core::GroundTruth>(*frame->truth);
+    truth->pose = sample->pose;
+    frame->truth = std::move(truth);
+  }
   frame->camera_id = kPluginId;
   last_timestamp_ns_ = request.timestamp_ns;
   ++sequence_;

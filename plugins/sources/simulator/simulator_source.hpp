@@ -13,6 +13,7 @@
 #include "docksight/interfaces/frame_source.hpp"
 #include "docksight/parameter_binding.hpp"
 #include "docksight/simulator/manual_pilot.hpp"
+#include "docksight/simulator/error_budget.hpp"
 #include "docksight/simulator/scenario.hpp"
 #include "docksight/simulator/simulator.hpp"
 
@@ -36,6 +37,7 @@ struct SimulatorSettings final {
   double ambient{};
   int distractors{};
   double start_range_m{};
+  double approach_speed_mps{};
   double pilot_surge_mps{};
   double pilot_sway_mps{};
   double pilot_heave_mps{};
@@ -55,6 +57,8 @@ struct SimulatorSettings final {
   double gain_db{};
   std::string camera;
   std::string uuv_model;
+  std::string error_budget;
+  std::int64_t world_seed{};
 };
 
 const core::ParameterBinder<SimulatorSettings>& simulatorParameterBinder();
@@ -108,6 +112,9 @@ class SimulatorSource final : public core::FrameSource {
   bool started_ = false;
   core::CameraModel camera_;
   core::UuvModel uuv_;
+  // Set when the settings name an error budget other than none: the renderer draws a true world
+  // from it, camera_ and uuv_ stay the believed models the pipeline is given.
+  std::optional<core::ErrorBudget> budget_;
   std::unique_ptr<core::Scenario> scenario_;
   std::unique_ptr<core::SceneRenderer> renderer_;
   core::ManualPilot pilot_;

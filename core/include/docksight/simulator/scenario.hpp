@@ -48,6 +48,9 @@ struct ScenarioOptions final {
   std::optional<double> depth_m;
   std::optional<double> start_range_m;      // docking: range at the first frame
   std::optional<double> end_range_m;        // docking: range at the last frame
+  // docking: closing speed; with frames = 0 the run lasts until the end range is reached at
+  // this speed (unset: the scenario's 250 frames, about 0.36 m/s at 10 Hz from 11 m).
+  std::optional<double> approach_speed_mps;
   std::optional<double> range_m;            // static: the held range
   std::optional<double> led_current_ma;
   std::optional<double> attenuation_per_m;  // turbidity

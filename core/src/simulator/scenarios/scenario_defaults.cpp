@@ -47,6 +47,7 @@ std::optional<std::string> commonOptionsProblem(const ScenarioOptions& options) 
   if (bad(options.depth_m, 0.0, 11000.0)) return "depth_m must be between 0 and 11000 m";
   if (bad(options.start_range_m, 0.5, 200.0)) return "start_range_m must be between 0.5 and 200 m";
   if (bad(options.end_range_m, 0.5, 200.0)) return "end_range_m must be between 0.5 and 200 m";
+  if (bad(options.approach_speed_mps, 0.01, 10.0)) return "approach_speed_mps must be between 0.01 and 10 m/s";
   if (bad(options.range_m, 0.5, 200.0)) return "range_m must be between 0.5 and 200 m";
   if (bad(options.led_current_ma, 0.0, 1000.0)) return "led_current_ma must be between 0 and 1000 mA";
   if (bad(options.attenuation_per_m, 0.0, 10.0)) return "attenuation_per_m must be between 0 and 10 per metre";
