@@ -22,7 +22,14 @@ add_executable(docksight-cli
   cli/calibration_report.cpp
   cli/calibration_report.hpp
   cli/output_paths.cpp
-  cli/output_paths.hpp)
+  cli/output_paths.hpp
+  cli/command_study.cpp
+  cli/study_options.cpp
+  cli/study_options.hpp
+  cli/study_progress.cpp
+  cli/study_progress.hpp
+  cli/study_local_runner.cpp
+  cli/study_local_runner.hpp)
 target_link_libraries(docksight-cli PRIVATE docksight::core)
 target_compile_definitions(docksight-cli PRIVATE DOCKSIGHT_VERSION="${PROJECT_VERSION}")
 docksight_set_warnings(docksight-cli)

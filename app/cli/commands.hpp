@@ -13,6 +13,7 @@ int runRecordCommand(const QStringList& arguments);
 int runCompareCommand(const QStringList& arguments);
 int runListenCommand(const QStringList& arguments);
 int runCalibrateCommand(const QStringList& arguments);
+int runStudyCommand(const QStringList& arguments);
 // calibrate --checkerboard DIR ...: the in-water checkerboard fit (command_calibrate_checkerboard.cpp);
 // calibrate forwards to it when its arguments hold --checkerboard.
 int runCheckerboardCalibrationCommand(const QStringList& arguments);

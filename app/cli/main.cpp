@@ -24,6 +24,8 @@ const std::map<QString, Command>& commands() {
       {"record", {docksight::cli::runRecordCommand, "run the pipeline on a source and record frames and results"}},
       {"compare", {docksight::cli::runCompareCommand, "compare two results CSVs frame by frame"}},
       {"listen", {docksight::cli::runListenCommand, "receive and print the pose datagrams of a udp output"}},
+      {"study", {docksight::cli::runStudyCommand,
+                 "docking studies: many closed-loop simulator runs and the tracker's error model (--merge)"}},
       {"calibrate", {docksight::cli::runCalibrateCommand,
                      "fit the camera model and LED positions to sequences with truth, or (--checkerboard) to views "
                      "of a checkerboard in water"}},
