@@ -15,6 +15,11 @@ docksight_add_qtest(tst_bad_input SOURCES tst_bad_input.cpp)
 add_dependencies(tst_bad_input docksight-cli docksight_detector_threshold docksight_detector_gradient
   docksight_identifier_geometry docksight_solver_watt_lsq docksight_source_simulator docksight_source_sequence)
 
+# docksight-cli study on a tiny plan: list, shards, determinism, resume, merge (README "Docking studies").
+docksight_add_qtest(tst_study SOURCES tst_study.cpp LABELS study)
+add_dependencies(tst_study docksight-cli docksight_detector_threshold docksight_detector_gradient
+  docksight_identifier_geometry docksight_solver_watt_lsq docksight_source_simulator)
+
 # The sequence source plugin's pacing.
 docksight_add_qtest(tst_sequence_source SOURCES tst_sequence_source.cpp)
 add_dependencies(tst_sequence_source docksight_source_sequence)
