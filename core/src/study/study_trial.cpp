@@ -21,8 +21,6 @@ namespace docksight::core {
 
 namespace {
 
-constexpr const char* kSimulator = "simulator";
-
 // Nearest-rank percentile of sorted values (0 for none).
 double percentileOf(const std::vector<double>& sorted, double fraction) {
   if (sorted.empty()) return 0.0;
@@ -89,14 +87,14 @@ struct FrameFiles {
 }  // namespace
 
 Result<Configuration> studyTrialConfiguration(const StudyTrial& trial) {
+  // The default configuration's source is the simulator: its parameters take the settings.
   PipelineOverrides overrides;
-  overrides.source = kSimulator;
   overrides.outputs = std::vector<std::string>{};  // a study sends no datagrams
   if (trial.settings.contains("identifier")) overrides.identifier = trial.settings.value("identifier").toString().toStdString();
   if (trial.settings.contains("filter")) overrides.filter = trial.settings.value("filter").toString().toStdString();
   auto configuration = resolveConfiguration(overrides);
   if (!configuration) return configuration.status();
-  QJsonObject& simulator = configuration->parameters[kSimulator];
+  QJsonObject& simulator = configuration->parameters[configuration->source];
   simulator.insert("seed", static_cast<qint64>(trial.seed));
   simulator.insert("world_seed", static_cast<qint64>(trial.seed));
   simulator.insert("real_time", false);
@@ -115,6 +113,8 @@ Result<QJsonObject> runStudyTrial(PluginRegistry& registry, const StudyPlan& pla
   auto created = Pipeline::create(registry, configuration.value());
   if (!created) return Status::error(context + ": " + created.error());
   Pipeline& pipeline = *created.value();
+  if (!pipeline.sourceCapabilities().ground_truth)
+    return Status::error(context + ": the configuration's source '" + pipeline.sourceId() + "' gives no ground truth");
   FrameFiles files;
   if (!frames_directory.empty()) {
     auto results = ResultsCsvWriter::create(frames_directory + "/results.csv", pipeline.uuv());

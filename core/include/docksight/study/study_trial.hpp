@@ -22,8 +22,9 @@ namespace docksight::core {
 
 inline constexpr const char* kStudyTrialFormat = "docksight-study-trial/1";
 
-// The pipeline configuration a trial runs: the default one, the trial's identifier and filter,
-// no pose outputs, and the trial's settings and seed as simulator parameters.
+// The pipeline configuration a trial runs: the default one (whose source is the simulator),
+// the trial's identifier and filter, no pose outputs, and the trial's settings and seed as
+// parameters of that source.
 Result<Configuration> studyTrialConfiguration(const StudyTrial& trial);
 
 // Runs the trial and returns its summary (not yet written). With `frames_directory` set,
