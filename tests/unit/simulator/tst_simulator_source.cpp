@@ -202,6 +202,66 @@ class TestSimulatorSource final : public QObject {
     QVERIFY(std::abs(correlation(pattern_0, camera_b[0] - uniform[0])) < 0.05);
   }
 
+  // An error budget renders a drawn true world: the LEDs land elsewhere than the believed
+  // models put them, the truth stays the scenario's pose, the pipeline's models stay the
+  // believed ones, and `none` gives the plain frames bit for bit.
+  void errorBudgetRendersADrawnWorld() {
+    const auto first_frame = [this](const std::string& budget, std::int64_t world_seed) {
+      ParameterSet overrides;
+      overrides.set("scenario", std::string("static"));
+      overrides.set("frames", std::int64_t{1});
+      overrides.set("error_budget", budget);
+      overrides.set("world_seed", world_seed);
+      auto source = makeSource(overrides);
+      if (!source || !source->open() || !source->start()) qFatal("source");
+      auto frame = source->grab();
+      if (!frame) qFatal("grab: %s", frame.status().message().c_str());
+      return std::pair{frame.value(), source->cameraModel()};
+    };
+    const auto [plain, plain_camera] = first_frame("none", 1);
+    const auto [none_again, none_camera] = first_frame("none", 7);
+    const auto [drawn, drawn_camera] = first_frame("report-2018", 3);
+    QCOMPARE(cv::norm(plain->image, none_again->image, cv::NORM_INF), 0.0);
+    QVERIFY(cv::norm(plain->image, drawn->image, cv::NORM_L1) > 0.0);
+    QCOMPARE(drawn_camera.fx_px, plain_camera.fx_px);  // the believed camera
+    QCOMPARE(drawn->truth->pose.position_m, plain->truth->pose.position_m);
+    double moved_px = 0.0;
+    for (std::size_t i = 0; i < plain->truth->leds.size(); ++i)
+      moved_px = std::max(moved_px, (drawn->truth->leds[i].pixel - plain->truth->leds[i].pixel).norm());
+    QVERIFY2(moved_px > 0.05, qPrintable(QString::number(moved_px)));
+
+    ParameterSet bad;
+    bad.set("error_budget", std::string("no-such-budget"));
+    auto source = makeSource(bad);
+    QVERIFY(source);
+    const Status opened = source->open();
+    QVERIFY(!opened);
+    QVERIFY2(opened.message().find("error_budget") != std::string::npos, opened.message().c_str());
+  }
+
+  // The docking approach at a given speed lasts until it reaches 2 m.
+  void approachSpeedSetsTheRunLength() {
+    ParameterSet overrides;
+    overrides.set("scenario", std::string("docking"));
+    overrides.set("start_range_m", 5.0);
+    overrides.set("approach_speed_mps", 1.5);  // 3 m in 2 s: 21 frames at 10 Hz
+    auto source = makeSource(overrides);
+    QVERIFY(source && source->open() && source->start());
+    int frames = 0;
+    double last_range_m = 0.0;
+    for (;;) {
+      auto frame = source->grab();
+      if (!frame) {
+        QVERIFY(frame.status().code() == StatusCode::EndOfStream);
+        break;
+      }
+      last_range_m = frame.value()->truth->pose.position_m.x();
+      ++frames;
+    }
+    QCOMPARE(frames, 21);
+    QCOMPARE(last_range_m, 2.0);
+  }
+
   // Manual flight with motion blur: a UUV carried across the view by the current leaves a
   // streak along its motion, as long as its travel during the exposure.
   void motionBlurStreaksTheManualFlight() {
