@@ -7,6 +7,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
@@ -196,6 +197,36 @@ class TestStudy : public QObject {
       valid += readJson(study + "/trials/" + trial + "/summary.json").value("result").toObject().value("valid_poses").toInteger();
     for (const QJsonValue& cell : model.value("cells").toArray()) counted += cell.toObject().value("frame_count").toInteger();
     QCOMPARE(counted, valid);
+  }
+
+  // A trial killed mid-run leaves no summary; the re-run runs it from scratch and the merge
+  // counts every trial once.
+  void killedTrialIsRedone() {
+    const QString plan = writePlan(work_.path(), "long.json", R"({
+      "name": "long", "design": "grid", "seeds": [1, 2], "range_bin_m": 2.0,
+      "factors": {"start_range_m": [16.0], "approach_speed_mps": [0.3], "depth_m": [20]}})");
+    const QString study = work_.path() + "/killed";
+    const auto trials = listed(plan);
+    QCOMPARE(trials.size(), std::size_t(2));
+    const QString victim = trials[0].value("id").toString();
+    QProcess trial;
+    trial.start(DOCKSIGHT_BINARY_DIR "/bin/docksight-cli", {"study", "--plan", plan, "--out", study, "--trial", victim});
+    QVERIFY(trial.waitForStarted());
+    // 467 frames take seconds: kill it once its directory shows it has begun.
+    QTRY_VERIFY_WITH_TIMEOUT(QDir(study + "/trials/" + victim).exists(), 60000);
+    QTest::qWait(300);
+    QCOMPARE(trial.state(), QProcess::Running);
+    trial.kill();
+    QVERIFY(trial.waitForFinished());
+    QVERIFY(!QFile::exists(study + "/trials/" + victim + "/summary.json"));
+    const auto run = runCli({"study", "--plan", plan, "--out", study, "--workers", "2"});
+    QVERIFY2(run.exited && run.exit_code == 0, run.err.constData());
+    QVERIFY2(run.err.contains("2 to run"), run.err.constData());
+    const auto merge = runCli({"study", "--merge", study});
+    QVERIFY2(merge.exited && merge.exit_code == 0, merge.err.constData());
+    const QJsonObject model = readJson(study + "/error_model.json");
+    QCOMPARE(model.value("trials_merged").toInt(), 2);
+    QCOMPARE(model.value("conditions").toArray().at(0).toObject().value("trial_count").toInt(), 2);
   }
 
   void mergeWritesTheModel() {
