@@ -1,5 +1,7 @@
 #include "study_local_runner.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <deque>
 #include <memory>
@@ -18,6 +20,7 @@ namespace {
 struct Worker {
   const core::StudyTrial* trial = nullptr;
   std::unique_ptr<QProcess> process;
+  std::chrono::steady_clock::time_point started;
 };
 
 // The last non-empty line a failed worker wrote: its reason.
@@ -41,6 +44,11 @@ int runStudyLocally(const core::StudyPlan& plan, const LocalRunRequest& request)
   progress.print();
   const QString program = QCoreApplication::applicationFilePath();
   std::vector<Worker> running;
+  // How long worker processes were alive, against workers x wall time: what the runner's own
+  // dispatching costs, whatever else the machine is doing.
+  double worker_seconds = 0.0;
+  const auto run_started = std::chrono::steady_clock::now();
+  const std::size_t to_run = pending.size();
   while (!pending.empty() || !running.empty()) {
     while (!pending.empty() && static_cast<int>(running.size()) < request.workers) {
       Worker worker;
@@ -53,6 +61,7 @@ int runStudyLocally(const core::StudyPlan& plan, const LocalRunRequest& request)
       if (request.keep_frames) arguments << "--keep-frames";
       worker.process->setProcessChannelMode(QProcess::SeparateChannels);
       worker.process->setStandardOutputFile(QProcess::nullDevice());
+      worker.started = std::chrono::steady_clock::now();
       worker.process->start(program, arguments);
       running.push_back(std::move(worker));
     }
@@ -75,14 +84,21 @@ int runStudyLocally(const core::StudyPlan& plan, const LocalRunRequest& request)
                                           : lastLine(process.readAllStandardError());
         std::fprintf(stderr, "study: trial %s failed: %s\n", it->trial->id.c_str(), why.c_str());
       }
+      worker_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - it->started).count();
       progress.trialFinished(succeeded);
       progress.print();
       it = running.erase(it);
     }
   }
   progress.finish();
-  std::fprintf(stderr, "study: %zu of %zu trials have a summary in %s (%.2f min this run)\n", progress.done(),
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_started).count();
+  const double slots = static_cast<double>(std::min<std::size_t>(static_cast<std::size_t>(request.workers), to_run));
+  std::fprintf(stderr, "study: %zu of %zu trials have a summary in %s (%.2f min this run", progress.done(),
                plan.trials.size(), request.out_directory.c_str(), progress.minutesElapsed());
+  if (to_run > 0 && wall_s > 0.0)
+    std::fprintf(stderr, ", worker processes alive %.1f %% of %d x the run", 100.0 * worker_seconds / (slots * wall_s),
+                 static_cast<int>(slots));
+  std::fprintf(stderr, ")\n");
   return progress.failed() > 0 ? 1 : 0;
 }
 

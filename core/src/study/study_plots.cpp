@@ -43,7 +43,8 @@ struct Panel {
   double y_max = 1.0;
   cv::Point at(double x, double y) const {
     const double fx = x / x_max;
-    const double fy = (y - y_min) / (y_max - y_min);
+    // Beyond the scale (a 3-LED outlier): drawn on the edge.
+    const double fy = std::clamp((y - y_min) / (y_max - y_min), 0.0, 1.0);
     return {area.x + static_cast<int>(std::lround(fx * area.width)),
             area.y + area.height - static_cast<int>(std::lround(fy * area.height))};
   }
@@ -74,10 +75,15 @@ cv::Mat plotCondition(const ErrorModel& model, std::size_t condition) {
   std::vector<const ErrorModelCell*> cells;
   for (const ErrorModelCell& cell : model.cells)
     if (cell.condition == condition) cells.push_back(&cell);
+  // The scale follows the 4 and 5+ LED cells when there are any: 3-LED solutions (wrong
+  // identities, P3P's ambiguity) can be tens of times worse and would flatten the others.
+  const bool any_more_than_three =
+      std::any_of(cells.begin(), cells.end(), [](const ErrorModelCell* cell) { return cell->led_count > 3; });
   double x_max = model.range_bin_m, std_max = 0.0, bias_abs = 0.0;
   for (const ErrorModelCell* cell : cells) {
     const QuantityEstimate& e = cell->quantities[0];
     x_max = std::max(x_max, cell->range_bin_high_m);
+    if (any_more_than_three && cell->led_count == 3) continue;
     std_max = std::max(std_max, e.std_ci ? e.std_ci->second : e.std_dev);
     bias_abs = std::max(bias_abs, e.bias_ci ? std::max(std::abs(e.bias_ci->first), std::abs(e.bias_ci->second))
                                             : std::abs(e.bias));
@@ -91,7 +97,7 @@ cv::Mat plotCondition(const ErrorModel& model, std::size_t condition) {
     second = settings.substr(cut == std::string::npos ? 95 : cut + 1);
     settings = settings.substr(0, cut == std::string::npos ? 95 : cut + 1);
   }
-  cv::putText(image, model.plan + ": range error against range, condition " + std::to_string(condition), {10, 22},
+  cv::putText(image, model.plan + ": range error, condition " + std::to_string(condition), {10, 22},
               cv::FONT_HERSHEY_SIMPLEX, 0.6, kInk, 1, cv::LINE_AA);
   cv::putText(image, settings, {10, 44}, cv::FONT_HERSHEY_SIMPLEX, 0.42, kInk, 1, cv::LINE_AA);
   if (!second.empty()) cv::putText(image, second, {10, 62}, cv::FONT_HERSHEY_SIMPLEX, 0.42, kInk, 1, cv::LINE_AA);
@@ -99,7 +105,9 @@ cv::Mat plotCondition(const ErrorModel& model, std::size_t condition) {
                   x_max, 0.0, std_max > 0.0 ? 1.1 * std_max : 1.0};
   Panel bias_panel{{kLeft, kTitleHeight + kPanelHeight + kTop, kWidth - kLeft - kRight, kPanelHeight - kTop - kBottom},
                    x_max, bias_abs > 0.0 ? -1.1 * bias_abs : -1.0, bias_abs > 0.0 ? 1.1 * bias_abs : 1.0};
-  drawAxes(image, std_panel, model.range_bin_m, "std of range error (% of range), 95 % interval");
+  drawAxes(image, std_panel, model.range_bin_m,
+           std::string("std of range error (% of range), 95 % interval") +
+               (any_more_than_three ? "; scaled to 4+ LEDs, beyond it on the edge" : ""));
   drawAxes(image, bias_panel, model.range_bin_m, "bias of range error (% of range), 95 % interval");
   int legend_x = kWidth - 330;
   for (int led_count : {3, 4, 5}) {
@@ -120,8 +128,8 @@ cv::Mat plotCondition(const ErrorModel& model, std::size_t condition) {
       last_bias = b;
     }
     const std::string label = led_count == 5 ? "5+ LEDs" : std::to_string(led_count) + " LEDs";
-    cv::line(image, {legend_x, kTitleHeight + 34}, {legend_x + 24, kTitleHeight + 34}, colour, 2, cv::LINE_AA);
-    cv::putText(image, label, {legend_x + 30, kTitleHeight + 39}, cv::FONT_HERSHEY_SIMPLEX, 0.45, kInk, 1, cv::LINE_AA);
+    cv::line(image, {legend_x, 17}, {legend_x + 24, 17}, colour, 2, cv::LINE_AA);
+    cv::putText(image, label, {legend_x + 30, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.45, kInk, 1, cv::LINE_AA);
     legend_x += 100;
   }
   return image;

@@ -10,6 +10,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <map>
 
@@ -31,6 +32,7 @@ void BM_SmokeTrial(benchmark::State& state) {
   auto registry = docksight::core::loadInstalledPlugins();
   std::size_t next = 0;
   std::size_t frames = 0;
+  const std::clock_t cpu_started = std::clock();
   for (auto _ : state) {
     const auto& trial = plan->trials[next++ % plan->trials.size()];
     auto summary = docksight::core::runStudyTrial(*registry, plan.value(), trial);
@@ -40,8 +42,12 @@ void BM_SmokeTrial(benchmark::State& state) {
     }
     frames += static_cast<std::size_t>(summary->value("result").toObject().value("frames").toInt());
   }
+  // Per hour of wall time on a core this process shares with whatever else runs, and per hour
+  // of its own CPU time (what an idle core would give).
+  const double cpu_s = static_cast<double>(std::clock() - cpu_started) / CLOCKS_PER_SEC;
   state.counters["trials_per_hour_per_core"] =
       benchmark::Counter(3600.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["trials_per_cpu_hour"] = 3600.0 * static_cast<double>(state.iterations()) / cpu_s;
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SmokeTrial)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(12);
@@ -79,7 +85,8 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
   if (g_runner_seconds.count(1) && g_runner_seconds.count(2)) {
     const double speed_up = g_runner_seconds[1] / g_runner_seconds[2];
-    std::printf("local runner on the smoke plan: 1 worker %.1f s, 2 workers %.1f s: speed-up %.2f = %.0f %% of ideal\n",
+    std::printf("local runner on the smoke plan: 1 worker %.1f s, 2 workers %.1f s: speed-up %.2f = %.0f %% of ideal "
+                "(meaningful on an otherwise idle machine only)\n",
                 g_runner_seconds[1], g_runner_seconds[2], speed_up, 50.0 * speed_up);
   }
   return 0;

@@ -1,7 +1,8 @@
 #pragma once
 // The error model's plots: per condition, plots/condition-NN.png (NN as error_model.json's
 // conditions[].index) with the standard deviation (top, with its 95 % interval) and the bias
-// (bottom) of the range error in % of range against true range, one line per LED count.
+// (bottom) of the range error in % of range against true range, one line per LED count; the
+// scale follows the 4 and 5+ LED cells, a worse 3-LED point is drawn on the panel's edge.
 // Drawn with OpenCV's imgproc and written with imgcodecs.
 #include <cstddef>
 #include <string>
