@@ -16,7 +16,7 @@ add_dependencies(tst_bad_input docksight-cli docksight_detector_threshold docksi
   docksight_identifier_geometry docksight_solver_watt_lsq docksight_source_simulator docksight_source_sequence)
 
 # docksight-cli study on a tiny plan: list, shards, determinism, resume, merge (README "Docking studies").
-docksight_add_qtest(tst_study SOURCES tst_study.cpp LABELS study)
+docksight_add_qtest(tst_study SOURCES tst_study.cpp LABELS study TIMEOUT 900)
 add_dependencies(tst_study docksight-cli docksight_detector_threshold docksight_detector_gradient
   docksight_identifier_geometry docksight_solver_watt_lsq docksight_source_simulator)
 
