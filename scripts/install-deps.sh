@@ -17,6 +17,9 @@ packages=(
   libbenchmark-dev xvfb xauth x11-apps libgl1-mesa-dri
   # fuzzing (libFuzzer comes with clang's runtime libraries)
   clang-14 libclang-rt-14-dev
+  # the Slurm study test: a one-node cluster on 127.0.0.1 (scripts/slurm/start-local-slurm.sh);
+  # about 10 MB, no services are started (the packages' init scripts are never run by the tests)
+  munge slurmctld slurmd slurm-client
 )
 
 missing=()
