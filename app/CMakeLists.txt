@@ -22,7 +22,11 @@ add_executable(docksight-cli
   cli/calibration_report.cpp
   cli/calibration_report.hpp
   cli/output_paths.cpp
-  cli/output_paths.hpp)
+  cli/output_paths.hpp
+  cli/study_slurm.cpp
+  cli/study_slurm.hpp
+  cli/study_slurm_script.cpp
+  cli/study_slurm_script.hpp)
 target_link_libraries(docksight-cli PRIVATE docksight::core)
 target_compile_definitions(docksight-cli PRIVATE DOCKSIGHT_VERSION="${PROJECT_VERSION}")
 docksight_set_warnings(docksight-cli)
