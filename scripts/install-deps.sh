@@ -18,7 +18,7 @@ packages=(
   # fuzzing (libFuzzer comes with clang's runtime libraries)
   clang-14 libclang-rt-14-dev
   # the Slurm study test: a one-node cluster on 127.0.0.1 (scripts/slurm/start-local-slurm.sh);
-  # about 10 MB, no services are started (the packages' init scripts are never run by the tests)
+  # about 10 MB; the tests start their own daemons from a private config, never the packages' services
   munge slurmctld slurmd slurm-client
 )
 

@@ -80,3 +80,24 @@ add_dependencies(tst_pose_output docksight-cli docksight_output_udp docksight_de
 # simulate --scenario checkerboard and calibrate --checkerboard through docksight-cli.
 docksight_add_qtest(tst_cli_checkerboard SOURCES tst_cli_checkerboard.cpp TIMEOUT 300)
 add_dependencies(tst_cli_checkerboard docksight-cli)
+
+# docksight-cli study --slurm on a one-node Slurm cluster on 127.0.0.1 started and stopped by
+# the test (scripts/slurm/): the job array's results equal a local run's trial for trial, and a
+# cancelled task's trials are redone once on re-submission. Skipped (77) without the Slurm and
+# munge packages. `ctest -L slurm` runs it alone.
+add_executable(study_results_equal study_results_equal.cpp)
+target_link_libraries(study_results_equal PRIVATE Qt6::Core)
+set_target_properties(study_results_equal PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
+docksight_set_warnings(study_results_equal)
+add_dependencies(study_results_equal docksight-cli docksight_source_simulator docksight_detector_threshold
+  docksight_detector_gradient docksight_identifier_geometry docksight_solver_watt_lsq docksight_filter_kalman
+  docksight_filter_ewma)
+add_test(NAME study_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_slurm.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+# Two slots: the array's tasks and the local run use both cores.
+set_tests_properties(study_slurm PROPERTIES LABELS "slurm;study" SKIP_RETURN_CODE 77 TIMEOUT 900 PROCESSORS 2
+  RESOURCE_LOCK local_slurm_cluster)
+# study --slurm with stand-in sbatch, squeue and scontrol: the batch script, the submission, the
+# errors and --wait, without a cluster.
+docksight_add_qtest(tst_study_slurm_submit SOURCES tst_study_slurm_submit.cpp LABELS "slurm;study")
+target_compile_definitions(tst_study_slurm_submit PRIVATE DOCKSIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(tst_study_slurm_submit docksight-cli)
