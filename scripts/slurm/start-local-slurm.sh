@@ -71,6 +71,17 @@ if [ ${#MUNGE_SOCKET} -gt 100 ]; then
   echo "start-local-slurm: STATE_DIR '$STATE_DIR' is too long for munge's socket path; choose a shorter one" >&2
   exit 2
 fi
+# munged refuses a socket in a directory that not everyone may enter; STATE_DIR itself is made
+# so below, the directories above it are the caller's.
+ancestor=$(dirname "$STATE_DIR")
+while [ "$ancestor" != / ]; do
+  if [ "$(( 0$(stat -c %a "$ancestor") & 1 ))" -eq 0 ]; then
+    echo "start-local-slurm: munged needs every directory above its socket to be searchable by all, and" \
+         "'$ancestor' is not (chmod o+x '$ancestor', or choose another STATE_DIR)" >&2
+    exit 2
+  fi
+  ancestor=$(dirname "$ancestor")
+done
 for port in "$ctld_port" "$slurmd_port"; do
   if (exec 3<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null; then
     echo "start-local-slurm: port $port on 127.0.0.1 is in use; set DOCKSIGHT_SLURM_PORT to another port" >&2

@@ -28,6 +28,8 @@ if [ "$(id -u)" -ne 0 ]; then
 fi
 
 work=$(mktemp -d /tmp/docksight-slurm-test.XXXXXX)
+# munged's socket lies below: every directory above it must be searchable by all.
+chmod 711 "$work"
 cluster="$work/cluster"
 local_pids=()
 started_s=$SECONDS
