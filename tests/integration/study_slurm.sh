@@ -119,9 +119,16 @@ echo "trials with a summary after the cancel: $done_after_kill of $trial_count"
 [ "$done_after_kill" -lt "$trial_count" ] || fail "the cancelled task finished all its trials: nothing was killed"
 [ "$done_after_kill" -gt 0 ] || fail "no trial finished before the cancel"
 
+summaries_before=$(find "$work/killed/trials" -name summary.json -printf '%i %p\n' | sort)
+
 step "study --slurm --wait again: the unfinished trials only"
 "$cli" study --plan "$plan" --out "$work/killed" --slurm --shards 2 --array-max 2 --wait ||
   fail "re-submitting the study failed"
+# A finished trial is skipped, not run again: its summary is the same file as before.
+while read -r inode path; do
+  [ -n "$path" ] || continue
+  [ "$(stat -c %i "$path")" = "$inode" ] || fail "the finished trial $path was run again"
+done <<<"$summaries_before"
 [ "$(merged_trials "$work/killed")" = "$trial_count" ] || fail "after the re-run the merge did not count $trial_count trials once each"
 "$compare" "$work/local" "$work/killed" || fail "the re-run study's results differ from the local run's"
 
