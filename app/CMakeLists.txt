@@ -23,6 +23,13 @@ add_executable(docksight-cli
   cli/calibration_report.hpp
   cli/output_paths.cpp
   cli/output_paths.hpp
+  cli/command_study.cpp
+  cli/study_options.cpp
+  cli/study_options.hpp
+  cli/study_progress.cpp
+  cli/study_progress.hpp
+  cli/study_local_runner.cpp
+  cli/study_local_runner.hpp
   cli/study_slurm.cpp
   cli/study_slurm.hpp
   cli/study_slurm_script.cpp
