@@ -14,6 +14,7 @@
 #include "study_local_runner.hpp"
 #include "study_options.hpp"
 #include "study_progress.hpp"
+#include "study_slurm.hpp"
 
 namespace docksight::cli {
 
@@ -78,13 +79,27 @@ int runStudyCommand(const QStringList& arguments) {
       "  docksight-cli study --plan plan.json --out DIR --shard I/N      (trials with index % N == I, here)\n"
       "  docksight-cli study --plan plan.json --list [--seeds-only]      (the trial list as JSON lines)\n"
       "  docksight-cli study --merge DIR\n"
+      "  docksight-cli study --plan plan.json --out DIR --slurm [--partition P] [--array-max K] [--shards N] [--wait]\n"
+      "                                                              (a Slurm job array of --shard tasks)\n"
       "A re-run skips trials that have a summary.json and runs the others from scratch.");
   parser.addHelpOption();
   addStudyOptions(parser);
+  addSlurmStudyOptions(parser);
   parser.process(arguments);
   auto options = studyOptionsFrom(parser);
   if (!options) {
     std::fprintf(stderr, "study: %s\n", options.error().c_str());
+    return 2;
+  }
+  auto slurm = slurmStudyOptionsFrom(parser);
+  if (!slurm) {
+    std::fprintf(stderr, "study: %s\n", slurm.error().c_str());
+    return 2;
+  }
+  if (slurm->submit && (options->action != StudyAction::RunLocally || parser.isSet("workers"))) {
+    std::fprintf(stderr,
+                 "study: --slurm runs the whole plan as array tasks of --shard I/N each: it goes with --plan and "
+                 "--out, not with --shard, --trial, --list, --merge or --workers (--shards sets the number of tasks)\n");
     return 2;
   }
   if (options->action == StudyAction::Merge) {
@@ -107,6 +122,11 @@ int runStudyCommand(const QStringList& arguments) {
   if (auto s = core::prepareStudyDirectory(options->out_directory, plan.value()); !s) {
     std::fprintf(stderr, "study: %s\n", s.message().c_str());
     return 2;
+  }
+  if (slurm->submit) {
+    SlurmStudySubmission submission{plan->name, options->plan_path, options->out_directory, plan->trials.size(), {}};
+    if (options->keep_frames) submission.task_arguments.push_back("--keep-frames");
+    return submitSlurmStudy(slurm.value(), submission);
   }
   if (options->action == StudyAction::RunLocally)
     return runStudyLocally(plan.value(), LocalRunRequest{options->plan_path, options->out_directory, options->workers,

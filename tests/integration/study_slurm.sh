@@ -118,6 +118,9 @@ done_after_kill=$(find "$work/killed/trials" -name summary.json | wc -l)
 echo "trials with a summary after the cancel: $done_after_kill of $trial_count"
 [ "$done_after_kill" -lt "$trial_count" ] || fail "the cancelled task finished all its trials: nothing was killed"
 [ "$done_after_kill" -gt 0 ] || fail "no trial finished before the cancel"
+interrupted=$(for d in "$work"/killed/trials/*/; do [ -f "$d/summary.json" ] || basename "$d"; done)
+[ -n "$interrupted" ] || fail "the cancel interrupted no trial (no trial directory without a summary)"
+echo "interrupted mid-trial: $interrupted"
 
 summaries_before=$(find "$work/killed/trials" -name summary.json -printf '%i %p\n' | sort)
 
