@@ -1,5 +1,7 @@
 #include "study_slurm.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <map>
 
