@@ -29,7 +29,11 @@ add_executable(docksight-cli
   cli/study_progress.cpp
   cli/study_progress.hpp
   cli/study_local_runner.cpp
-  cli/study_local_runner.hpp)
+  cli/study_local_runner.hpp
+  cli/study_slurm.cpp
+  cli/study_slurm.hpp
+  cli/study_slurm_script.cpp
+  cli/study_slurm_script.hpp)
 target_link_libraries(docksight-cli PRIVATE docksight::core)
 target_compile_definitions(docksight-cli PRIVATE DOCKSIGHT_VERSION="${PROJECT_VERSION}")
 docksight_set_warnings(docksight-cli)
