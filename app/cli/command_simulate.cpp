@@ -1,16 +1,17 @@
-// docksight-cli simulate --scenario docking|docking-5ma|barge|static --out DIR [--seed N]
+// docksight-cli simulate --scenario docking|docking-5ma|barge|static|pool|pool-white|pool-green --out DIR [--seed N]
 //                        [--frames N] [--exposure auto|operator|controller|truth] [--exposure-us E]
 //                        [--exposure-schedule FILE] [--settle-frames N] [--controller-config FILE]
 //                        [--gain-db G] [--depth-m D] [--camera FILE] [--uuv FILE] [--force]
 //                        [--error-budget NAME|FILE [--world-seed N]]
 //                        [--motion-blur] [--fixed-pattern-noise PRNU,DSNU_E] [--hot-pixels F[,E_PER_S]]
-//                        [--edge-psf-growth G] [--camera-seed N]
+//                        [--edge-psf-growth G] [--camera-seed N] [--clutter-structures]
 // Exposure: by default the trial operator's (barge, static) or the tracker's controller (closed
 // loop, as on the camera); a fixed value, an operator's schedule, or the true pose's oracle
 // exposure only when asked.
 // docksight-cli simulate --scenario checkerboard --pattern 9x6 --square-mm 40 --out DIR ...
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include <QCommandLineParser>
 
@@ -44,7 +45,8 @@ int runSimulateCommand(const QStringList& arguments) {
   QCommandLineParser parser;
   parser.setApplicationDescription("Render a simulator scenario into a sequence directory with truth.csv.");
   parser.addHelpOption();
-  parser.addOption({"scenario", "docking, docking-5ma, barge, static or checkerboard.", "name", "docking"});
+  parser.addOption({"scenario", "docking, docking-5ma, barge, static, pool, pool-white, pool-green or checkerboard.", "name",
+                    "docking"});
   parser.addOption({"out", "Output sequence directory: new, or empty (a directory holding a sequence is never written).",
                     "dir"});
   parser.addOption({"force", "Write into --out even if it holds other files (never over a sequence)."});
@@ -57,6 +59,9 @@ int runSimulateCommand(const QStringList& arguments) {
                     "tracker's exposure controller runs on every rendered frame and sets the next one's, as on the "
                     "camera) or truth (picked from each frame's true pose: an oracle no camera has; for comparisons).",
                     "mode", "auto"});
+  parser.addOption({"clutter-structures",
+                    "Bright structures behind the LEDs: a lit white dock interior with the LEDs' reflections, tiled "
+                    "pool walls and floor (the pool scenarios have them already)."});
   parser.addOption({"exposure-us", "Fixed exposure in microseconds for every frame (replaces --exposure).", "us"});
   parser.addOption({"exposure-schedule",
                     "An operator's exposure schedule, CSV 'from_frame,exposure_us' (replaces --exposure).", "file"});
@@ -149,6 +154,7 @@ int runSimulateCommand(const QStringList& arguments) {
     options.exposure_schedule = std::move(schedule).value();
   }
   if (parser.isSet("depth-m")) options.scenario_options.depth_m = depth_m;
+  if (parser.isSet("clutter-structures")) options.scenario_options.clutter_structures = true;
   if (!parseImageEffectsOptions(parser, options.image_effects)) return 2;
 
   // The models the default configuration names, unless the options name others.
@@ -157,9 +163,15 @@ int runSimulateCommand(const QStringList& arguments) {
     std::fprintf(stderr, "simulate: the default configuration: %s\n", defaults.error().c_str());
     return 1;
   }
-  const std::string camera_path =
-      parser.isSet("camera") ? parser.value("camera").toStdString() : defaults->default_camera_path;
-  const std::string uuv_path = parser.isSet("uuv") ? parser.value("uuv").toStdString() : defaults->default_uuv_path;
+  // A scenario with its own models (pool: its colour camera and dock) uses them by default.
+  std::string default_camera = defaults->default_camera_path, default_uuv = defaults->default_uuv_path;
+  if (const auto own = core::scenarioModels(options.scenario)) {
+    const std::filesystem::path resources = std::filesystem::path(core::defaultConfigurationPath()).parent_path().parent_path();
+    default_camera = (resources / own->camera).string();
+    default_uuv = (resources / own->uuv).string();
+  }
+  const std::string camera_path = parser.isSet("camera") ? parser.value("camera").toStdString() : default_camera;
+  const std::string uuv_path = parser.isSet("uuv") ? parser.value("uuv").toStdString() : default_uuv;
   if (camera_path.empty() || uuv_path.empty()) {
     std::fputs("simulate: give --camera and --uuv (the default configuration names no default models)\n", stderr);
     return 2;
@@ -175,6 +187,13 @@ int runSimulateCommand(const QStringList& arguments) {
     return 1;
   }
   if (options.scenario == kCheckerboardScenario) return runCheckerboardSimulate(parser, options, camera.value(), uuv.value());
+  // A scenario whose camera sets its own exposure (pool) takes it by default.
+  if (!options.exposure_us && !options.exposure_schedule && exposure_mode == "auto") {
+    core::ScenarioOptions probe = options.scenario_options;
+    probe.frames = 1;
+    if (auto scenario = core::makeScenario(options.scenario, probe); scenario)
+      options.exposure_us = scenario.value()->cameraExposure_us();
+  }
   const bool fixed = options.exposure_us || options.exposure_schedule;
   const bool has_operator = core::scenarioHasOperator(options.scenario);
   options.operator_exposure = !fixed && (exposure_mode == "operator" || (exposure_mode == "auto" && has_operator));

@@ -13,14 +13,18 @@ std::string toString(PixelFormat format) {
     case PixelFormat::Mono8: return "mono8";
     case PixelFormat::Mono16: return "mono16";
     case PixelFormat::Bgr8: return "bgr8";
+    case PixelFormat::Bgr16: return "bgr16";
   }
   return "unknown";
 }
+
+bool isColour(PixelFormat format) { return format == PixelFormat::Bgr8 || format == PixelFormat::Bgr16; }
 
 std::optional<PixelFormat> pixelFormatFromString(const std::string& text) {
   if (text == "mono8") return PixelFormat::Mono8;
   if (text == "mono16") return PixelFormat::Mono16;
   if (text == "bgr8") return PixelFormat::Bgr8;
+  if (text == "bgr16") return PixelFormat::Bgr16;
   return std::nullopt;
 }
 

@@ -9,8 +9,8 @@ std::string frameProblem(const Frame& frame) {
   if (image.empty()) return "the frame is empty";
   if (image.dims != 2) return "the frame is not a 2-D image";
   const int type = image.type();
-  if (type != CV_8UC1 && type != CV_16UC1 && type != CV_8UC3)
-    return "unsupported pixel type (expected 8-bit or 16-bit mono, or 8-bit BGR)";
+  if (type != CV_8UC1 && type != CV_16UC1 && type != CV_8UC3 && type != CV_16UC3)
+    return "unsupported pixel type (expected 8-bit or 16-bit mono or BGR)";
   if (image.cols < 2 || image.rows < 2)
     return "the frame is " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
            " pixels, too small to hold an LED";

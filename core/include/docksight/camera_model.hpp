@@ -21,7 +21,11 @@ inline constexpr double kMaxDistortionCoefficient = 100.0;
 // A port leaning further than this from the optical axis is a mounting no camera has.
 inline constexpr double kMaxPortTilt_deg = 30.0;
 
-enum class PixelFormat { Mono8 = 1, Mono16, Bgr8 };
+// Bgr16: three 16-bit channels (a colour camera read out at 10 to 16 bits).
+enum class PixelFormat { Mono8 = 1, Mono16, Bgr8, Bgr16 };
+
+// True for the three-channel formats.
+bool isColour(PixelFormat format);
 
 std::string toString(PixelFormat format);
 std::optional<PixelFormat> pixelFormatFromString(const std::string& text);

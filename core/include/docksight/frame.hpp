@@ -12,7 +12,7 @@
 namespace docksight::core {
 
 struct Frame final {
-  cv::Mat image;                 // CV_8UC1, CV_16UC1 or CV_8UC3 (BGR)
+  cv::Mat image;                 // CV_8UC1, CV_16UC1, CV_8UC3 or CV_16UC3 (BGR)
   std::uint64_t sequence = 0;    // frame number from the source, increasing
   std::int64_t timestamp_ns = 0; // frame time (exposure start), not the wall clock of arrival
   double exposure_us = 0.0;      // exposure the camera applied to this frame

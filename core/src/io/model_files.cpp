@@ -176,7 +176,7 @@ Result<CameraModel> cameraModelFromJson(const QJsonObject& json, const std::stri
   auto format = fields.optionalString("pixel_format", "mono8");
   if (!format) return format.status();
   const auto pixel_format = pixelFormatFromString(format.value());
-  if (!pixel_format) return fields.fieldError("pixel_format", "must be mono8, mono16 or bgr8");
+  if (!pixel_format) return fields.fieldError("pixel_format", "must be mono8, mono16, bgr8 or bgr16");
   camera.pixel_format = *pixel_format;
   if (fields.has("uncertainty")) {
     auto uncertainty = cameraUncertaintyFromJson(fields.value("uncertainty"), context + ": uncertainty");

@@ -28,12 +28,13 @@ std::string framePath(const std::string& directory, std::uint64_t index) {
 
 }  // namespace
 
-// The pixel format an image is (mono8, mono16, bgr8), or none for another type.
+// The pixel format an image is (mono8, mono16, bgr8, bgr16), or none for another type.
 std::optional<PixelFormat> pixelFormatOf(const cv::Mat& image) {
   switch (image.type()) {
     case CV_8UC1: return PixelFormat::Mono8;
     case CV_16UC1: return PixelFormat::Mono16;
     case CV_8UC3: return PixelFormat::Bgr8;
+    case CV_16UC3: return PixelFormat::Bgr16;
     default: return std::nullopt;
   }
 }

@@ -4,6 +4,8 @@ target_sources(docksight_core PRIVATE
   checkerboard_poses.cpp
   checkerboard_renderer.cpp
   checkerboard_run.cpp
+  colour_model.cpp
+  dock_structures.cpp
   electron_image.cpp
   exposure_motion.cpp
   fixed_pattern.cpp
@@ -24,6 +26,7 @@ target_sources(docksight_core PRIVATE
   water_model.cpp
   scenarios/barge_scenario.cpp
   scenarios/docking_scenario.cpp
+  scenarios/pool_scenario.cpp
   scenarios/scenario_defaults.cpp
   scenarios/scenario_factory.cpp
   scenarios/static_scenario.cpp

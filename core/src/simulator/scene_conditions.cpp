@@ -1,6 +1,7 @@
 #include "docksight/simulator/scene_conditions.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "led_emission.hpp"
 
@@ -32,6 +33,31 @@ namespace {
 bool finiteIn(double value, double lo, double hi) { return std::isfinite(value) && value >= lo && value <= hi; }
 }  // namespace
 
+std::optional<std::string> BrightStructures::validate() const {
+  if (!mouth_body_m.allFinite()) return std::string("mouth_body_m must be finite");
+  if (!finiteIn(mouth_radius_m, 0.01, 20.0)) return std::string("mouth_radius_m must be between 0.01 and 20 m");
+  if (!finiteIn(plate_radius_m, mouth_radius_m, 40.0)) return std::string("plate_radius_m must be between mouth_radius_m and 40 m");
+  if (!finiteIn(funnel_depth_m, 0.01, 50.0)) return std::string("funnel_depth_m must be between 0.01 and 50 m");
+  if (!finiteIn(back_radius_m, 0.0, mouth_radius_m)) return std::string("back_radius_m must be between 0 and mouth_radius_m");
+  for (const auto& [name, value] : {std::pair{"interior_radiance_nit", interior_radiance_nit},
+                                    std::pair{"plate_radiance_nit", plate_radiance_nit},
+                                    std::pair{"tile_radiance_nit", tile_radiance_nit}}) {
+    if (!finiteIn(value, 0.0, 1e7)) return std::string(name) + " must be between 0 and 1e7 nit";
+  }
+  if (!finiteIn(rim_shading, 0.0, 1.0)) return std::string("rim_shading must be between 0 and 1");
+  if (!finiteIn(wall_distance_m, funnel_depth_m, 1000.0)) return std::string("wall_distance_m must be between funnel_depth_m and 1000 m");
+  if (!finiteIn(floor_depth_m, 0.0, 1000.0)) return std::string("floor_depth_m must be between 0 and 1000 m");
+  if (!finiteIn(side_wall_m, 0.0, 1000.0)) return std::string("side_wall_m must be between 0 and 1000 m");
+  if (!finiteIn(surface_height_m, 0.0, 1000.0)) return std::string("surface_height_m must be between 0 and 1000 m");
+  if (!finiteIn(tile_size_m, 0.01, 10.0)) return std::string("tile_size_m must be between 0.01 and 10 m");
+  if (!finiteIn(grout_width_m, 0.0, 0.5 * tile_size_m)) return std::string("grout_width_m must be between 0 and half tile_size_m");
+  if (!finiteIn(grout_shading, 0.0, 1.0)) return std::string("grout_shading must be between 0 and 1");
+  if (!finiteIn(tile_variation, 0.0, 0.5)) return std::string("tile_variation must be between 0 and 0.5");
+  if (!finiteIn(reflection_radius_m, 0.001, 1.0)) return std::string("reflection_radius_m must be between 0.001 and 1 m");
+  if (!finiteIn(reflection_fraction, 0.0, 1.0)) return std::string("reflection_fraction must be between 0 and 1");
+  return std::nullopt;
+}
+
 std::optional<std::string> SceneConditions::validate(std::size_t led_count) const {
   if (!finiteIn(depth_m, 0.0, 11000.0)) return "depth_m must be between 0 and 11000 m";
   if (!finiteIn(attenuation_per_m, 0.0, 10.0)) return "attenuation_per_m (turbidity) must be between 0 and 10 per metre";
@@ -48,7 +74,17 @@ std::optional<std::string> SceneConditions::validate(std::size_t led_count) cons
   }
   if (!led_enabled.empty() && led_enabled.size() != led_count) return "led_enabled must have one value per LED";
   if (!finiteIn(viewing_angle_deg, 10.0, 170.0)) return "viewing_angle_deg must be between 10 and 170 deg";
+  if (!finiteIn(led_flux_scale, 1.0, 1000.0)) return "led_flux_scale must be between 1 and 1000";
   if (bit_depth != 8 && bit_depth != 12 && bit_depth != 16) return "bit_depth must be 8, 12 or 16";
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (!finiteIn(water_colour.attenuation_factor_bgr[k], 0.0, 20.0))
+      return "water_colour.attenuation_factor_bgr must be between 0 and 20";
+    if (!finiteIn(water_colour.veil_colour_bgr[k], 0.0, 10.0)) return "water_colour.veil_colour_bgr must be between 0 and 10";
+  }
+  if (!finiteIn(veiling_glare.fraction, 0.0, 0.5)) return "veiling_glare.fraction must be between 0 and 0.5";
+  if (!finiteIn(veiling_glare.width_rad, 0.0005, 0.2)) return "veiling_glare.width_rad must be between 0.0005 and 0.2 rad";
+  if (structures.enabled)
+    if (auto why = structures.validate()) return "structures: " + *why;
   for (std::size_t i = 0; i < distractors.size(); ++i) {
     const Distractor& d = distractors[i];
     const std::string which = "distractor " + std::to_string(i) + ": ";

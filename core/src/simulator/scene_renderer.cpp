@@ -1,13 +1,18 @@
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <utility>
 
+#include <opencv2/core.hpp>
+
 #include "docksight/simulator/simulator.hpp"
 #include "docksight/simulator/exposure_motion.hpp"
 #include "docksight/units.hpp"
 #include "background_clutter.hpp"
+#include "colour_model.hpp"
+#include "dock_structures.hpp"
 #include "electron_image.hpp"
 #include "fixed_pattern.hpp"
 #include "led_emission.hpp"
@@ -28,6 +33,8 @@ namespace {
 // Noise stream purposes, so that changing one use of randomness never shifts another.
 constexpr std::uint64_t kSensorNoiseStream = 1;
 constexpr std::uint64_t kClutterStream = 2;
+// A colour camera's channels: their own sensor noise streams (B, G, R).
+constexpr std::uint64_t kColourNoiseStream = 16;
 
 // What the renderer needs to know about one LED's light at the camera, per second.
 struct LedLight final {
@@ -62,12 +69,33 @@ double centrePixelShare(double sigma_px) {
   return one_d * one_d;
 }
 
+// Extended sources (the water, structures, fish) in colour channel `channel` relative to the
+// mono camera's signal; -1 is the mono camera itself.
+double extendedChannelScale(int channel) {
+  if (channel < 0) return 1.0;
+  const auto k = static_cast<std::size_t>(channel);
+  return kNeutralChannelShare[k] * kColourFilterResponse[k];
+}
+
+// Significant bits the frames are read out with: a colour camera in 16-bit words (bgr16) reads
+// at least 12 bits.
+int readoutBits(const SceneConditions& conditions, const CameraModel& camera) {
+  if (conditions.analogue_interlaced) return 8;
+  if (camera.pixel_format == PixelFormat::Bgr16 && conditions.bit_depth == 8) return 12;
+  return conditions.bit_depth;
+}
+
 }  // namespace
 
 struct SceneRenderer::Impl final {
   CameraModel camera;
   UuvModel uuv;
-  ElectronImage image;
+  // The working electron images: one for a mono camera, B, G, R for a colour one.
+  std::array<ElectronImage, kColourChannels> images;
+  ElectronImage* target = &images[0];  // the image drawLed draws into
+  int channel = -1;                    // its colour channel; -1: mono
+  DockStructures structures;
+  cv::Mat3f structure_radiance;
   BackgroundClutter clutter;
   ImageEffects effects;
   FixedPattern fixed_pattern;
@@ -121,20 +149,29 @@ struct SceneRenderer::Impl final {
     return appearance;
   }
 
-  LedLight lightOf(std::size_t index, const RenderRequest& request) const {
+  bool colour() const { return isColour(camera.pixel_format); }
+
+  // The light of LED `index` as channel `ch` sees it (-1: the mono camera).
+  LedLight lightOf(std::size_t index, const RenderRequest& request, int ch = -1) const {
     const Led& led = uuv.leds[index];
     const SceneConditions& conditions = request.conditions;
     LedLight light;
     light.appearance = appearanceOf(index, request);
     const LedAppearance& a = light.appearance;
     if (!a.in_front || !a.lit || !a.emitting_towards_camera || !(a.range_m > 0.0)) return light;
-    const double flux = ledFlux_lm(conditions.currentOf_ma(index)) * colourSignalFactor(led.colour);
+    double flux = ledFlux_lm(conditions.currentOf_ma(index)) * colourSignalFactor(led.colour);
+    if (conditions.led_flux_scale != 1.0) flux *= conditions.led_flux_scale;
+    double attenuation_per_m = conditions.attenuation_per_m * colourAttenuationFactor(led.colour);
+    if (ch >= 0) {
+      const auto k = static_cast<std::size_t>(ch);
+      flux *= ledChannelShare(led.colour)[k] * kColourFilterResponse[k];
+      attenuation_per_m = channelAttenuation_per_m(conditions)[k];
+    }
     const double intensity = ledIntensity_cd(flux, patternExponent(degToRad(conditions.viewing_angle_deg)),
                                              a.off_axis_angle_rad);
     const double illuminance = intensity / (a.range_m * a.range_m);
     const double rate = pointSourceRate_e_per_s(illuminance);
-    const PointSourceLight water =
-        pointSourceTransmission(conditions.attenuation_per_m * colourAttenuationFactor(led.colour), a.range_m);
+    const PointSourceLight water = pointSourceTransmission(attenuation_per_m, a.range_m);
     light.direct_e_per_s = a.occlusion_depth_m > 0.0 ? 0.0 : rate * water.direct_fraction;
     light.glow_e_per_s = rate * water.glow_fraction * a.halo_fraction;
     const double emitter_px = camera.fx_px * kLedEmitterRadius_m / a.range_m;
@@ -160,14 +197,18 @@ struct SceneRenderer::Impl final {
 
   // Draws LED `index` as seen at `at` (its pose and conditions) over `exposure_s` seconds.
   void drawLed(std::size_t index, const RenderRequest& at, double exposure_s, unsigned parts) {
-    const LedLight light = lightOf(index, at);
+    ElectronImage& image = *target;
+    const LedLight light = lightOf(index, at, channel);
     const Eigen::Vector2d& pixel = light.appearance.pixel;
     const double direct_e = light.direct_e_per_s * exposure_s;
+    const VeilingGlare& glare = at.conditions.veiling_glare;
     if ((parts & kCorePart) != 0u)
-      addIntegratedGaussian(image, pixel, light.core_sigma_px, direct_e * (1.0 - kLensScatterFraction));
+      addIntegratedGaussian(image, pixel, light.core_sigma_px, direct_e * (1.0 - kLensScatterFraction - glare.fraction));
     if ((parts & kWidePart) == 0u) return;
     addMoffat(image, pixel, kLensScatterGamma_px, direct_e * kLensScatterFraction);
     addMoffat(image, pixel, light.glow_gamma_px, light.glow_e_per_s * exposure_s);
+    if (glare.fraction > 0.0)
+      addMoffat(image, pixel, std::max(1.0, camera.fx_px * glare.width_rad), direct_e * glare.fraction);
 
     // Reflection on the hull beside a fin LED at short range.
     const SceneConditions& conditions = at.conditions;
@@ -311,19 +352,26 @@ double SceneRenderer::autoExposure_us(const RenderRequest& request, double peak_
   if (impl_->requestProblem(request)) return kMaxExposure_us;
   const double pixel_sr = impl_->pixelSolidAngle_sr();
   double brightest = 0.0;
-  for (std::size_t i = 0; i < impl_->uuv.leds.size(); ++i) {
-    const LedLight light = impl_->lightOf(i, request);
-    if (light.direct_e_per_s <= 0.0 || !impl_->camera.contains(light.appearance.pixel)) continue;
-    const double core = light.direct_e_per_s * (1.0 - kLensScatterFraction) * centrePixelShare(light.core_sigma_px);
-    const double lens = light.direct_e_per_s * kLensScatterFraction /
-                        (std::numbers::pi * kLensScatterGamma_px * kLensScatterGamma_px);
-    const double glow = light.glow_e_per_s / (std::numbers::pi * light.glow_gamma_px * light.glow_gamma_px);
-    const double background = extendedSourceRate_e_per_s(
-        backgroundRadiance_nit(request.conditions, light.appearance.pixel.y()), pixel_sr);
-    brightest = std::max(brightest, core + lens + glow + background);
+  const bool colour = impl_->colour();
+  for (int ch = colour ? 0 : -1; ch < (colour ? kColourChannels : 0); ++ch) {
+    const double glare_fraction = request.conditions.veiling_glare.fraction;
+    for (std::size_t i = 0; i < impl_->uuv.leds.size(); ++i) {
+      const LedLight light = impl_->lightOf(i, request, ch);
+      if (light.direct_e_per_s <= 0.0 || !impl_->camera.contains(light.appearance.pixel)) continue;
+      const double core = light.direct_e_per_s * (1.0 - kLensScatterFraction - glare_fraction) *
+                          centrePixelShare(light.core_sigma_px);
+      const double lens = light.direct_e_per_s * kLensScatterFraction /
+                          (std::numbers::pi * kLensScatterGamma_px * kLensScatterGamma_px);
+      const double glow = light.glow_e_per_s / (std::numbers::pi * light.glow_gamma_px * light.glow_gamma_px);
+      const double background = extendedSourceRate_e_per_s(
+          backgroundRadiance_nit(request.conditions, light.appearance.pixel.y()), pixel_sr) * extendedChannelScale(ch);
+      // In the units of the mono camera's electrons: a colour channel's white balance scales it.
+      const double balance = ch >= 0 ? 1.0 / kColourFilterResponse[static_cast<std::size_t>(ch)] : 1.0;
+      brightest = std::max(brightest, (core + lens + glow + background) * balance);
+    }
   }
   if (!(brightest > 0.0)) return kMaxExposure_us;
-  const int bits = request.conditions.analogue_interlaced ? 8 : request.conditions.bit_depth;
+  const int bits = readoutBits(request.conditions, impl_->camera);
   const double full_scale = static_cast<double>((1u << bits) - 1u);
   const double target_e = std::min(std::clamp(peak_fraction, 0.01, 1.0) * full_scale / dnPerElectron(bits, request.gain_db),
                                    kFullWell_e);
@@ -338,58 +386,129 @@ Result<Frame> SceneRenderer::render(const RenderRequest& request) {
   const double exposure_s = request.exposure_us * 1e-6;
   const double t_s = static_cast<double>(request.timestamp_ns) * 1e-9;
   const double pixel_sr = impl_->pixelSolidAngle_sr();
-
-  ElectronImage& image = impl_->image;
-  image.reset(camera.width_px, camera.height_px);
+  const bool colour = impl_->colour();
+  const int channels = colour ? kColourChannels : 1;
   const std::vector<double>& rates = impl_->backgroundRates(conditions);
-  std::vector<float>& base = image.rowBase();
-  for (std::size_t y = 0; y < rates.size(); ++y) base[y] = static_cast<float>(rates[y] * exposure_s);
 
-  // LEDs: the sharp core with the lens's scatter around it, and the water's forward-scatter glow.
+  // The structures' radiance in B, G, R, water and veil included: it replaces the per-row
+  // background of the open water.
+  const bool structures = conditions.structures.enabled;
+  if (structures) {
+    impl_->structures.prepare(camera);
+    std::vector<double> veil_nit(static_cast<std::size_t>(camera.height_px));
+    for (int y = 0; y < camera.height_px; ++y) veil_nit[static_cast<std::size_t>(y)] = backgroundRadiance_nit(conditions, y);
+    std::vector<ReflectionSpot> spots;
+    const BrightStructures& s = conditions.structures;
+    for (std::size_t i = 0; i < impl_->uuv.leds.size(); ++i) {
+      const Led& led = impl_->uuv.leds[i];
+      const LedAppearance look = impl_->appearanceOf(i, request);
+      if (!look.lit || !(s.reflection_fraction > 0.0)) continue;
+      // The share of the LED's light its housing spills onto the interior beside it, spread
+      // over the spot as a diffuse (Lambertian) surface: L = M / pi.
+      const double flux = ledFlux_lm(conditions.currentOf_ma(i)) * colourSignalFactor(led.colour) * conditions.led_flux_scale;
+      ReflectionSpot spot;
+      spot.centre_body_m = DockStructures::reflectionCentre_body_m(s, led.position_m);
+      spot.radiance_nit = s.reflection_fraction * flux /
+                          (std::numbers::pi * s.reflection_radius_m * s.reflection_radius_m) / std::numbers::pi;
+      const ChannelValues share = ledChannelShare(led.colour);
+      for (std::size_t k = 0; k < 3; ++k) spot.colour_bgr[k] = static_cast<float>(share[k] / kNeutralChannelShare[k]);
+      spots.push_back(spot);
+    }
+    impl_->structures.render(request.pose, conditions, spots, veil_nit, channelAttenuation_per_m(conditions),
+                             impl_->structure_radiance);
+  }
+
   const bool moving = impl_->effects.motion_blur && request.end_pose && !samePose(*request.end_pose, request.pose);
-  for (std::size_t i = 0; i < impl_->uuv.leds.size(); ++i) {
-    if (moving) {
-      impl_->drawMovingLed(i, request, *request.end_pose, exposure_s);
+  std::array<cv::Mat, kColourChannels> planes;
+  for (int c = 0; c < channels; ++c) {
+    const int ch = colour ? c : -1;
+    const double scale = extendedChannelScale(ch);
+    const double veil = colour ? conditions.water_colour.veil_colour_bgr[static_cast<std::size_t>(c)] : 1.0;
+    ElectronImage& image = impl_->images[static_cast<std::size_t>(c)];
+    impl_->target = &image;
+    impl_->channel = ch;
+    image.reset(camera.width_px, camera.height_px);
+    std::vector<float>& base = image.rowBase();
+    if (structures) {
+      std::fill(base.begin(), base.end(), 0.0f);
+      int x0 = 0, y0 = 0, x1 = camera.width_px, y1 = camera.height_px;
+      image.claim(x0, y0, x1, y1);
+      // Electrons per nit over the exposure, in this channel (the mono camera sees the
+      // neutral-weighted sum of the three).
+      const double per_nit = extendedSourceRate_e_per_s(1.0, pixel_sr) * exposure_s * scale;
+      for (int y = 0; y < camera.height_px; ++y) {
+        const cv::Vec3f* radiance = impl_->structure_radiance.ptr<cv::Vec3f>(y);
+        float* row = image.addedRow(y);
+        if (colour) {
+          const auto k = static_cast<float>(per_nit);
+          for (int x = 0; x < camera.width_px; ++x) row[x] += k * radiance[x][c];
+        } else {
+          const auto kb = static_cast<float>(per_nit * kNeutralChannelShare[0]);
+          const auto kg = static_cast<float>(per_nit * kNeutralChannelShare[1]);
+          const auto kr = static_cast<float>(per_nit * kNeutralChannelShare[2]);
+          for (int x = 0; x < camera.width_px; ++x) row[x] += kb * radiance[x][0] + kg * radiance[x][1] + kr * radiance[x][2];
+        }
+      }
+    } else if (colour) {
+      for (std::size_t y = 0; y < rates.size(); ++y) base[y] = static_cast<float>(rates[y] * scale * veil * exposure_s);
     } else {
-      impl_->drawLed(i, request, exposure_s, kAllParts);
+      for (std::size_t y = 0; y < rates.size(); ++y) base[y] = static_cast<float>(rates[y] * exposure_s);
     }
-  }
 
-  for (const Distractor& distractor : conditions.distractors) {
-    if (const auto blob = distractorBlob(distractor, camera, conditions.attenuation_per_m, t_s)) {
-      addGaussianBlob(image, blob->centre_px, blob->radius_px,
-                      extendedSourceRate_e_per_s(blob->radiance_nit, pixel_sr) * exposure_s);
+    // LEDs: the sharp core with the lens's scatter around it, and the water's forward-scatter glow.
+    for (std::size_t i = 0; i < impl_->uuv.leds.size(); ++i) {
+      if (moving) {
+        impl_->drawMovingLed(i, request, *request.end_pose, exposure_s);
+      } else {
+        impl_->drawLed(i, request, exposure_s, kAllParts);
+      }
     }
-  }
-  if (conditions.sun_glare && conditions.ambient_scale > 0.0) {
-    const ImageBlob glare = sunGlareBlob(camera, conditions, backgroundRadiance_nit(conditions, 0.0));
-    addGaussianBlob(image, glare.centre_px, glare.radius_px,
-                    extendedSourceRate_e_per_s(glare.radiance_nit, pixel_sr) * exposure_s);
-  }
 
-  bloom(image);
-  SensorReadout readout;
-  readout.exposure_s = exposure_s;
-  readout.gain_db = request.gain_db;
-  readout.bit_depth = conditions.bit_depth;
-  readout.noise = conditions.noise;
-  readout.analogue_interlaced = conditions.analogue_interlaced;
-  readout.noise_seed = streamSeed(request.seed, request.frame_index, kSensorNoiseStream);
-  if (conditions.noise) {
-    // The clutter pattern belongs to the water, not the frame: one pattern per seed, drifting.
-    impl_->clutter.prepare(camera.width_px, camera.height_px, camera.fx_px * kClutterPitch_rad,
-                           streamSeed(request.seed, 0, kClutterStream), camera.fx_px * kClutterDrift_rad_per_s * t_s);
-    readout.clutter = &impl_->clutter;
+    for (const Distractor& distractor : conditions.distractors) {
+      if (const auto blob = distractorBlob(distractor, camera, conditions.attenuation_per_m, t_s)) {
+        addGaussianBlob(image, blob->centre_px, blob->radius_px,
+                        extendedSourceRate_e_per_s(blob->radiance_nit, pixel_sr) * scale * exposure_s);
+      }
+    }
+    if (conditions.sun_glare && conditions.ambient_scale > 0.0) {
+      const ImageBlob glare = sunGlareBlob(camera, conditions, backgroundRadiance_nit(conditions, 0.0));
+      addGaussianBlob(image, glare.centre_px, glare.radius_px,
+                      extendedSourceRate_e_per_s(glare.radiance_nit, pixel_sr) * scale * veil * exposure_s);
+    }
+
+    bloom(image, colour ? kColourBloomSpillFraction : kBloomSpillFraction);
+    SensorReadout readout;
+    readout.exposure_s = exposure_s;
+    readout.gain_db = request.gain_db + (colour ? whiteBalanceGain_db(c) : 0.0);
+    readout.bit_depth = readoutBits(conditions, camera);
+    readout.noise = conditions.noise;
+    readout.analogue_interlaced = conditions.analogue_interlaced;
+    readout.noise_seed = colour ? streamSeed(request.seed, request.frame_index, kColourNoiseStream + static_cast<std::uint64_t>(c))
+                                : streamSeed(request.seed, request.frame_index, kSensorNoiseStream);
+    if (conditions.noise) {
+      // The clutter pattern belongs to the water, not the frame: one pattern per seed, drifting.
+      if (c == 0)
+        impl_->clutter.prepare(camera.width_px, camera.height_px, camera.fx_px * kClutterPitch_rad,
+                               streamSeed(request.seed, 0, kClutterStream), camera.fx_px * kClutterDrift_rad_per_s * t_s);
+      readout.clutter = &impl_->clutter;
+    }
+    readout.fixed_pattern = &impl_->fixed_pattern;
+    planes[static_cast<std::size_t>(c)] = readOut(image, readout);
   }
-  readout.fixed_pattern = &impl_->fixed_pattern;
+  impl_->target = &impl_->images[0];
+  impl_->channel = -1;
 
   Frame frame;
-  frame.image = readOut(image, readout);
+  if (colour) {
+    cv::merge(planes.data(), kColourChannels, frame.image);
+  } else {
+    frame.image = planes[0];
+  }
   frame.sequence = request.frame_index;
   frame.timestamp_ns = request.timestamp_ns;
   frame.exposure_us = request.exposure_us;
   frame.gain_db = request.gain_db;
-  frame.significant_bits = conditions.analogue_interlaced ? 8 : conditions.bit_depth;
+  frame.significant_bits = readoutBits(conditions, camera);
   frame.truth = std::make_shared<const GroundTruth>(groundTruth(request));
   return frame;
 }

@@ -13,7 +13,7 @@ double dnPerElectron(int bit_depth, double gain_db) {
   return full_scale / kFullWell_e * std::pow(10.0, gain_db / 20.0);
 }
 
-void bloom(ElectronImage& image) {
+void bloom(ElectronImage& image, double spill_fraction) {
   const cv::Rect box = image.dirty();
   if (box.area() == 0) return;
   const auto full = static_cast<float>(kFullWell_e);
@@ -26,7 +26,7 @@ void bloom(ElectronImage& image) {
       float* value = image.addedRow(y) + x;
       const float total = base[static_cast<std::size_t>(y)] + *value;
       if (total > full) {
-        excess[static_cast<std::size_t>(k)] = static_cast<float>(kBloomSpillFraction) * (total - full);
+        excess[static_cast<std::size_t>(k)] = static_cast<float>(spill_fraction) * (total - full);
         *value = full - base[static_cast<std::size_t>(y)];
         any = true;
       } else {

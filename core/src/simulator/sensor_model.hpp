@@ -43,8 +43,9 @@ struct SensorReadout final {
 // Digital numbers per electron at this gain and bit depth (full well = full scale at 0 dB).
 double dnPerElectron(int bit_depth, double gain_db);
 
-// Spills charge above full well along columns inside the image's dirty box.
-void bloom(ElectronImage& image);
+// Spills `spill_fraction` of the charge above full well along columns inside the image's dirty
+// box (half up, half down); the rest is drained.
+void bloom(ElectronImage& image, double spill_fraction = kBloomSpillFraction);
 // Reads the electron image out: CV_8UC1 for 8 bits, CV_16UC1 otherwise.
 cv::Mat readOut(const ElectronImage& image, const SensorReadout& readout);
 

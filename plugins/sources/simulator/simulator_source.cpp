@@ -50,6 +50,7 @@ const core::ParameterBinder<SimulatorSettings>& simulatorParameterBinder() {
                                                 {"current_drift_mps", &S::current_drift_mps},
                                                 {"sun_glare", &S::sun_glare},
                                                 {"flashing", &S::flashing},
+                                                {"clutter_structures", &S::clutter_structures},
                                                 {"motion_blur", &S::motion_blur},
                                                 {"prnu_fraction", &S::prnu_fraction},
                                                 {"dsnu_e", &S::dsnu_e},
@@ -103,6 +104,7 @@ core::ScenarioOptions SimulatorSource::scenarioOptions() const {
   options.start_range_m = overrideOf(settings_.start_range_m);
   if (settings_.sun_glare) options.sun_glare = true;
   if (settings_.flashing) options.flashing = true;
+  if (settings_.clutter_structures) options.clutter_structures = true;
   return options;
 }
 
@@ -112,13 +114,25 @@ std::string SimulatorSource::resourcePath(const std::string& relative) const {
   return (std::filesystem::path(context_.resource_dir) / path).string();
 }
 
+std::string SimulatorSource::cameraFileOf(const SimulatorSettings& settings) {
+  if (settings.camera != kScenarioModels) return "models/" + settings.camera + ".json";
+  if (const auto own = core::scenarioModels(settings.scenario)) return own->camera;
+  return std::string("models/") + kDefaultCameraName + ".json";
+}
+
+std::string SimulatorSource::uuvFileOf(const SimulatorSettings& settings) {
+  if (settings.uuv_model != kScenarioModels) return settings.uuv_model;
+  if (const auto own = core::scenarioModels(settings.scenario)) return own->uuv;
+  return kDefaultUuvModel;
+}
+
 core::Result<std::pair<core::CameraModel, core::UuvModel>> SimulatorSource::loadModels() const {
   const std::string& camera_name = settings_.camera;
   if (camera_name.find('/') != std::string::npos || camera_name.find("..") != std::string::npos)
     return Status::error("simulator: camera must name a model in the resources' models folder, got '" + camera_name + "'");
-  auto camera = core::loadCameraModel(resourcePath("models/" + camera_name + ".json"));
+  auto camera = core::loadCameraModel(resourcePath(cameraFileOf(settings_)));
   if (!camera) return Status::error("simulator: " + camera.error());
-  auto uuv = core::loadUuvModel(resourcePath(settings_.uuv_model));
+  auto uuv = core::loadUuvModel(resourcePath(uuvFileOf(settings_)));
   if (!uuv) return Status::error("simulator: " + uuv.error());
   return std::pair{camera.value(), uuv.value()};
 }
@@ -127,10 +141,14 @@ Status SimulatorSource::configure(const core::ParameterSet& parameters) {
   auto next = simulatorParameterBinder().apply(parameters, settings_);
   if (!next) return Status::error(std::string(kPluginId) + ": " + next.error());
   if (open_) {
-    if (next->camera != settings_.camera)
-      return Status::error(std::string(kPluginId) + ": 'camera' cannot change while the source is open");
-    if (next->uuv_model != settings_.uuv_model)
-      return Status::error(std::string(kPluginId) + ": 'uuv_model' cannot change while the source is open");
+    if (cameraFileOf(next.value()) != cameraFileOf(settings_))
+      return Status::error(std::string(kPluginId) + ": 'camera' cannot change while the source is open (scenario '" +
+                           next->scenario + "' renders with " + cameraFileOf(next.value()) + ", the open source with " +
+                           cameraFileOf(settings_) + ")");
+    if (uuvFileOf(next.value()) != uuvFileOf(settings_))
+      return Status::error(std::string(kPluginId) + ": 'uuv_model' cannot change while the source is open (scenario '" +
+                           next->scenario + "' renders with " + uuvFileOf(next.value()) + ", the open source with " +
+                           uuvFileOf(settings_) + ")");
   }
   const SimulatorSettings previous = settings_;
   settings_ = std::move(next).value();
@@ -212,7 +230,7 @@ Status SimulatorSource::open() {
   auto models = loadModels();
   if (!models) return models.status();
   const auto& [camera, uuv] = models.value();
-  const std::string& camera_name = settings_.camera;
+  const std::string camera_name = cameraFileOf(settings_);
   std::unique_ptr<core::SceneRenderer> renderer;
   try {
     renderer = std::make_unique<core::SceneRenderer>(camera, uuv);

@@ -21,6 +21,11 @@ namespace docksight::plugins::simulator {
 // The scenario flown by the operator instead of generated (see ManualPilot).
 inline constexpr const char* kManualScenario = "manual";
 inline constexpr double kManualStartRange_m = 8.0;
+// The camera and uuv_model parameters' value for the scenario's own models, and the models of a
+// scenario that names none.
+inline constexpr const char* kScenarioModels = "scenario";
+inline constexpr const char* kDefaultCameraName = "camera-696x520";
+inline constexpr const char* kDefaultUuvModel = "models/iver2-5led.json";
 
 // Each member is a parameter of metadata.json. A negative condition keeps the scenario's own.
 struct SimulatorSettings final {
@@ -43,6 +48,7 @@ struct SimulatorSettings final {
   double current_drift_mps{};
   bool sun_glare{};
   bool flashing{};
+  bool clutter_structures{};
   bool motion_blur{};
   double prnu_fraction{};
   double dsnu_e{};
@@ -86,6 +92,9 @@ class SimulatorSource final : public core::FrameSource {
   std::string resourcePath(const std::string& relative) const;
   // The camera and UUV models the parameters name.
   core::Result<std::pair<core::CameraModel, core::UuvModel>> loadModels() const;
+  // The model files the settings name (the scenario's own for "scenario"), resource-relative.
+  static std::string cameraFileOf(const SimulatorSettings& settings);
+  static std::string uuvFileOf(const SimulatorSettings& settings);
   void applyInitialExposure();
   bool manual() const { return settings_.scenario == kManualScenario; }
   // Builds what the settings' scenario needs (the generated scenario, or the manual run's

@@ -9,6 +9,12 @@
 //                depths 20 m and 5 m, yaw 0-85 deg off nose-on, horizontal image positions,
 //                two vertical offsets, a 5.4 deg roll mounting offset, several frames per pose.
 //   static       one pose (11 m, 20 m depth, nose-on) held for many frames (Figure 35).
+//   pool         a pool trial with real footage's look: a colour 720x576 camera with strong
+//                barrel distortion approaches a docking station, from 8 m to 1 m, with a ring of
+//                8 blue LEDs (saturated white cores in wide blue halos) around its lit white
+//                interior, tiled walls behind, green-brown water. pool-white, pool-green: the
+//                same with white or green LEDs. The "UUV" is the dock; the camera is on the
+//                vehicle. Their own camera and dock models: scenarioModels().
 //
 // A closed-loop test runs, for example, docking at 20 m depth from 13 m to 2 m:
 //
@@ -55,6 +61,7 @@ struct ScenarioOptions final {
   std::optional<double> roll_offset_deg;    // UUV mounting roll offset (barge default 5.4)
   std::optional<bool> sun_glare;
   std::optional<bool> flashing;
+  std::optional<bool> clutter_structures;   // the bright structures (pool: on) behind the LEDs
   int distractor_count = 0;                 // fish / jellyfish drifting through the view
   int frames_per_pose = 2;                  // barge: frames at each pose
   int horizontal_positions = 5;             // barge: image positions per pose, 1..10
@@ -78,9 +85,21 @@ class Scenario {
   // True when the UUV moves continuously from one sample to the next (motion blur follows
   // it); false when the samples are still poses, one after another (a test matrix).
   virtual bool movesBetweenSamples() const { return false; }
+  // The scenario camera's own exposure, when it has one (pool: the camera's auto-exposure on
+  // the bright, steady pool scene holds it), in microseconds. Empty: none.
+  virtual std::optional<double> cameraExposure_us() const { return std::nullopt; }
 };
 
-// "docking", "docking-5ma", "barge" or "static"; unknown names and bad options fail with the
+// The models a scenario is rendered with when none are given, as paths relative to the
+// resource directory (resources/): pool's colour camera and dock. Empty for the scenarios that
+// use the default configuration's models (docking, barge, static).
+struct ScenarioModels final {
+  std::string camera;  // e.g. "models/camera-720x576-pool.json"
+  std::string uuv;     // e.g. "models/dock-ring-8blue.json"
+};
+std::optional<ScenarioModels> scenarioModels(const std::string& name);
+
+// "docking", "docking-5ma", "barge", "static", "pool", "pool-white" or "pool-green"; unknown names and bad options fail with the
 // reason.
 Result<std::unique_ptr<Scenario>> makeScenario(const std::string& name, const ScenarioOptions& options);
 std::vector<std::string> scenarioNames();

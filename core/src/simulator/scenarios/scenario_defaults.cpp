@@ -14,6 +14,10 @@ SceneConditions applyOptions(SceneConditions base, const ScenarioOptions& option
   if (options.ambient_scale) base.ambient_scale = *options.ambient_scale;
   if (options.sun_glare) base.sun_glare = *options.sun_glare;
   if (options.flashing) base.flashing = *options.flashing;
+  if (options.clutter_structures) {
+    if (*options.clutter_structures && !base.structures.enabled) base.structures = clutterStructures(base);
+    base.structures.enabled = *options.clutter_structures;
+  }
   base.distractors = driftingFish(options.distractor_count, options.seed, base);
   return base;
 }
@@ -34,6 +38,21 @@ std::vector<Distractor> driftingFish(int count, std::uint64_t seed, const SceneC
     fish.push_back(Distractor::inWater(where, size, radiance * (0.5 + rng.uniform()), velocity));
   }
   return fish;
+}
+
+BrightStructures clutterStructures(const SceneConditions& conditions) {
+  BrightStructures s;
+  s.enabled = true;
+  // A lit dock mouth 1.5 m behind the UUV's origin, so the vehicle is seen against it, the
+  // walls a metre behind that and the floor below the camera's depth.
+  s.mouth_body_m = Eigen::Vector3d(-1.5, 0.0, 0.0);
+  s.floor_depth_m = std::max(1.0, conditions.depth_m * 0.5);
+  s.surface_height_m = std::max(0.5, conditions.depth_m);
+  // Brighter than the pool's: the docking scenario's LEDs and exposures are.
+  s.interior_radiance_nit = kClutterInteriorRadiance_nit;
+  s.plate_radiance_nit = 0.1 * kClutterInteriorRadiance_nit;
+  s.tile_radiance_nit = 0.3 * kClutterInteriorRadiance_nit;
+  return s;
 }
 
 std::optional<std::string> commonOptionsProblem(const ScenarioOptions& options) {

@@ -22,6 +22,11 @@ inline constexpr double kDockingLowLedCurrent_mA = 5.0;
 // Fish seen by ambient light are a few times brighter than the water behind them (Figure 5).
 inline constexpr double kFishContrast = 3.0;
 
+// The bright structures --clutter-structures switches on in a scenario that has none of its own
+// (docking, barge, static): the lit interior's radiance, which sets the others'.
+inline constexpr double kClutterInteriorRadiance_nit = 3000.0;
+BrightStructures clutterStructures(const SceneConditions& conditions);
+
 // Conditions common to every scenario, with the options applied on top of `base`.
 SceneConditions applyOptions(SceneConditions base, const ScenarioOptions& options);
 // `count` fish in the water in front of the camera, placed and moving by `seed`, with
