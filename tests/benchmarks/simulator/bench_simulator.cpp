@@ -1,12 +1,14 @@
 // Time to render one frame at the report camera's full (1392x1040) and used (696x520) sizes,
 // for a docking pose with and without distractors and sun glare, and with every image effect on
 // (the UUV closing at 0.5 m/s and swaying at 0.3 m/s during the exposure, fixed-pattern noise,
-// hot pixels, edge blur). Goal: < 20 ms at 1392x1040.
+// hot pixels, edge blur). Goal: < 20 ms at 1392x1040. And the pool scenario's colour 720x576
+// frame (three channels, the dock and pool traced per pixel) at 8 m and 2 m.
 #include <benchmark/benchmark.h>
 
 #include <numbers>
 
 #include "docksight/io/model_files.hpp"
+#include "docksight/simulator/scenario.hpp"
 #include "docksight/simulator/simulator.hpp"
 
 using namespace docksight::core;
@@ -57,8 +59,40 @@ void renderFrame(benchmark::State& state, const char* camera_name, double range_
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+void renderPoolFrame(benchmark::State& state, const char* scenario_name, std::size_t frame_index) {
+  const auto models = scenarioModels(scenario_name);
+  auto scenario = makeScenario(scenario_name, {});
+  if (!models || !scenario) {
+    state.SkipWithError("no such scenario");
+    return;
+  }
+  auto camera = loadCameraModel(std::string(DOCKSIGHT_RESOURCE_DIR) + "/" + models->camera);
+  auto uuv = loadUuvModel(std::string(DOCKSIGHT_RESOURCE_DIR) + "/" + models->uuv);
+  if (!camera || !uuv) {
+    state.SkipWithError("models not found");
+    return;
+  }
+  SceneRenderer renderer(camera.value(), uuv.value());
+  const ScenarioSample sample = *scenario.value()->sample(frame_index);
+  RenderRequest request;
+  request.pose = sample.pose;
+  request.conditions = sample.conditions;
+  request.exposure_us = scenario.value()->cameraExposure_us().value_or(10000.0);
+  (void)renderer.render(request);  // the per-pixel rays are cached once per camera
+  std::uint64_t frame = 0;
+  for (auto _ : state) {
+    request.frame_index = frame++;
+    auto result = renderer.render(request);
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["range_m"] = sample.pose.position_m.norm();
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(renderPoolFrame, pool_720x576_8m, "pool", 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(renderPoolFrame, pool_720x576_2m, "pool", 257)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(renderFrame, full_1392x1040_8m, "camera-1392x1040", 8.0, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(renderFrame, full_1392x1040_2m, "camera-1392x1040", 2.0, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(renderFrame, full_1392x1040_busy, "camera-1392x1040", 8.0, true)->Unit(benchmark::kMillisecond);

@@ -21,3 +21,5 @@ docksight_add_qtest(tst_true_world SOURCES tst_true_world.cpp simulator_test_sup
 # The checkerboard scenario (renderer, poses, run) for the in-water calibration.
 docksight_add_qtest(tst_checkerboard_renderer SOURCES tst_checkerboard_renderer.cpp simulator_test_support.hpp
   LIBRARIES opencv_imgproc)
+# The pool scenario: colour camera, halos, the lit dock and pool, bgr16.
+docksight_add_qtest(tst_pool_scenario SOURCES tst_pool_scenario.cpp LIBRARIES opencv_imgproc)

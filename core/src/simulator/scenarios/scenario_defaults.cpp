@@ -48,7 +48,8 @@ BrightStructures clutterStructures(const SceneConditions& conditions) {
   s.mouth_body_m = Eigen::Vector3d(-1.5, 0.0, 0.0);
   s.floor_depth_m = std::max(1.0, conditions.depth_m * 0.5);
   s.surface_height_m = std::max(0.5, conditions.depth_m);
-  // Brighter than the pool's: the docking scenario's LEDs and exposures are.
+  // Far brighter than the pool's: the docking water (c 0.8 /m) passes 5 % over 4 m, and the
+  // mono CCD behind its f/8 lens collects little.
   s.interior_radiance_nit = kClutterInteriorRadiance_nit;
   s.plate_radiance_nit = 0.1 * kClutterInteriorRadiance_nit;
   s.tile_radiance_nit = 0.3 * kClutterInteriorRadiance_nit;

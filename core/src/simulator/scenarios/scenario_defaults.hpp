@@ -24,7 +24,7 @@ inline constexpr double kFishContrast = 3.0;
 
 // The bright structures --clutter-structures switches on in a scenario that has none of its own
 // (docking, barge, static): the lit interior's radiance, which sets the others'.
-inline constexpr double kClutterInteriorRadiance_nit = 3000.0;
+inline constexpr double kClutterInteriorRadiance_nit = 60000.0;
 BrightStructures clutterStructures(const SceneConditions& conditions);
 
 // Conditions common to every scenario, with the options applied on top of `base`.
