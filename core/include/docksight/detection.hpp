@@ -15,6 +15,9 @@ struct Detection final {
   double full_scale = 255.0;          // the largest possible pixel value of the input
   double saturated_fraction = 0.0;    // fraction of blob pixels at full scale
   cv::Rect bounding_box;
+  // An LED seen as a saturated core in a glow: the glow's radius around the core (0: no glow
+  // measured). Fusion takes other candidates within it as the same LED.
+  double halo_radius_px = 0.0;
   double certainty = 0.0;             // 0..1
   std::vector<std::string> detectors; // ids of the detectors that found it, best first
 

@@ -478,7 +478,16 @@ void BlobFinder::processWindow(const cv::Mat& level, int threshold, const cv::Ma
       a.peak_intensity = std::max(a.peak_intensity, value);
       a.peak_level = std::max(a.peak_level, level_value);
       a.min_intensity = std::min(a.min_intensity, value);
-      if (value >= settings.full_scale) ++a.saturated;
+      if (value >= settings.full_scale) {
+        ++a.saturated;
+        a.saturated_x += ix;
+        a.saturated_y += iy;
+      }
+      a.plain_x += x;
+      a.plain_y += y;
+      a.plain_xx += static_cast<double>(x) * x;
+      a.plain_yy += static_cast<double>(y) * y;
+      a.plain_xy += static_cast<double>(x) * y;
       if (!above_minimum) {
         const double weight = std::max(0.0, value - settings.weight_level);
         a.weight += weight;
@@ -528,6 +537,11 @@ void BlobFinder::processWindow(const cv::Mat& level, int threshold, const cv::Ma
     blob.saturated_fraction = static_cast<double>(a.saturated) / a.count;
     blob.mean_level = a.sum_level / a.count;
     blob.peak_level = a.peak_level;
+    if (a.saturated > 0) blob.saturated_centroid_px = cv::Point2d(a.saturated_x / a.saturated, a.saturated_y / a.saturated);
+    const double mean_x = a.plain_x / a.count, mean_y = a.plain_y / a.count;
+    blob.moment_xx_px2 = a.plain_xx / a.count - mean_x * mean_x;
+    blob.moment_yy_px2 = a.plain_yy / a.count - mean_y * mean_y;
+    blob.moment_xy_px2 = a.plain_xy / a.count - mean_x * mean_y;
     if (settings.keep_pixels) blob.pixels = std::move(pixels[static_cast<std::size_t>(label)]);
     out.push_back(std::move(blob));
   }

@@ -12,11 +12,14 @@ const ParameterBinder<FusionParameters>& fusionParameterBinder() {
                     "Candidates whose centroids are closer than this are one LED (rim and centre hits merge)"),
       Declare::real("min_certainty", &FusionParameters::min_certainty, 0.0, 0.0, 1.0, "",
                     "Candidates less certain than this are dropped before merging"),
+      Declare::real("halo_merge_factor", &FusionParameters::halo_merge_factor, 1.5, 0.0, 10.0, "",
+                    "Candidates closer to a more certain LED than this times the radius of the glow around its saturated core are that LED (the ring of gradient hits around a halo; 0: separation_px alone)"),
   });
   return binder;
 }
 
-std::vector<Detection> fuseDetections(std::vector<Detection> candidates, const FusionParameters& parameters) {
+std::vector<Detection> fuseDetections(std::vector<Detection> candidates, const FusionParameters& parameters,
+                                      double scale) {
   std::erase_if(candidates, [&](const Detection& d) {
     return !(d.certainty >= parameters.min_certainty) || !std::isfinite(d.centroid_px.x) ||
            !std::isfinite(d.centroid_px.y);
@@ -28,12 +31,13 @@ std::vector<Detection> fuseDetections(std::vector<Detection> candidates, const F
   });
   std::vector<Detection> fused;
   fused.reserve(candidates.size());
-  const double separation_sq = parameters.separation_px * parameters.separation_px;
+  const double separation_px = parameters.separation_px * scale;
   for (Detection& candidate : candidates) {
     Detection* same_led = nullptr;
     for (Detection& kept : fused) {
       const cv::Point2d d = kept.centroid_px - candidate.centroid_px;
-      if (d.x * d.x + d.y * d.y < separation_sq) {
+      const double reach_px = std::max(separation_px, parameters.halo_merge_factor * kept.halo_radius_px);
+      if (d.x * d.x + d.y * d.y < reach_px * reach_px) {
         same_led = &kept;
         break;
       }

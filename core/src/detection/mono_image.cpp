@@ -12,8 +12,29 @@ const std::vector<std::pair<std::string, ChannelChoice>>& channelChoices() {
                                                                           {"blue", ChannelChoice::Blue},
                                                                           {"green", ChannelChoice::Green},
                                                                           {"red", ChannelChoice::Red},
-                                                                          {"brightest", ChannelChoice::Brightest}};
+                                                                          {"brightest", ChannelChoice::Brightest},
+                                                                          {"blue_contrast", ChannelChoice::BlueContrast},
+                                                                          {"green_contrast", ChannelChoice::GreenContrast},
+                                                                          {"red_contrast", ChannelChoice::RedContrast},
+                                                                          {"auto", ChannelChoice::Auto}};
   return choices;
+}
+
+ChannelChoice resolveChannel(ChannelChoice choice, int channels, const UuvModel* uuv) {
+  if (choice != ChannelChoice::Auto) return choice;
+  if (channels == 1 || uuv == nullptr || uuv->leds.empty()) return ChannelChoice::Luminance;
+  const LedColour colour = uuv->leds.front().colour;
+  const bool one_colour = std::all_of(uuv->leds.begin(), uuv->leds.end(),
+                                      [&](const Led& led) { return led.colour == colour; });
+  // A mix of colours has no one contrast that keeps them all; white LEDs are told by brightness.
+  if (!one_colour) return ChannelChoice::Luminance;
+  switch (colour) {
+    case LedColour::Blue: return ChannelChoice::BlueContrast;
+    case LedColour::Green: return ChannelChoice::GreenContrast;
+    case LedColour::Red: return ChannelChoice::RedContrast;
+    case LedColour::White: break;
+  }
+  return ChannelChoice::Luminance;
 }
 
 std::string detectorInputProblem(const DetectorInput& input) {
@@ -55,6 +76,14 @@ cv::Mat monoImage(const cv::Mat& image, ChannelChoice choice, cv::Mat& buffer) {
     case ChannelChoice::Blue: cv::extractChannel(image, buffer, 0); break;
     case ChannelChoice::Green: cv::extractChannel(image, buffer, 1); break;
     case ChannelChoice::Red: cv::extractChannel(image, buffer, 2); break;
+    case ChannelChoice::BlueContrast:
+    case ChannelChoice::GreenContrast:
+    case ChannelChoice::RedContrast:
+    case ChannelChoice::Auto:
+      // These need the model and the full scale: DetectionChannel computes them. Without,
+      // brightness is what is left.
+      cv::cvtColor(image, buffer, cv::COLOR_BGR2GRAY);
+      break;
     case ChannelChoice::Brightest: {
       // One pass over the interleaved pixels instead of three planes and two max().
       buffer.create(image.size(), CV_MAKETYPE(image.depth(), 1));
@@ -74,6 +103,20 @@ cv::Mat monoImage(const cv::Mat& image, ChannelChoice choice, cv::Mat& buffer) {
     }
   }
   return buffer;
+}
+
+cv::Mat DetectionChannel::compute(const Frame& frame, ChannelChoice choice, const UuvModel* uuv,
+                                  double min_ring_contrast_fraction) {
+  const cv::Mat& image = frame.image;
+  last_ = resolveChannel(choice, image.channels(), uuv);
+  if (image.channels() == 1) return image;
+  int colour_index = -1;
+  if (last_ == ChannelChoice::BlueContrast) colour_index = 0;
+  if (last_ == ChannelChoice::GreenContrast) colour_index = 1;
+  if (last_ == ChannelChoice::RedContrast) colour_index = 2;
+  if (colour_index < 0) return monoImage(image, last_, buffer_);
+  contrast_.compute(image, colour_index, inputFullScale(frame), min_ring_contrast_fraction, buffer_);
+  return buffer_;
 }
 
 }  // namespace docksight::core

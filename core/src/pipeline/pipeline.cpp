@@ -6,6 +6,7 @@
 
 #include "detection_stage.hpp"
 #include "docksight/detection/fusion.hpp"
+#include "docksight/detection/scene_scale.hpp"
 #include "docksight/parameter_owners.hpp"
 #include "docksight/tracking/stage_schedule.hpp"
 #include "docksight/tracking/tracker.hpp"
@@ -374,7 +375,7 @@ void Pipeline::runStages(const FramePtr& frame, FrameResult& result) {
   result.candidates = detection_->detect(input, log);
   {
     auto timer = log.time("fusion");
-    result.detections = fuseDetections(result.candidates, *fusion_);
+    result.detections = fuseDetections(result.candidates, *fusion_, sceneScale(&components_.camera));
   }
   if (single_frame) {
     identification_->reset();  // a single frame is identified on its own
@@ -437,6 +438,8 @@ DetectorInput Pipeline::detectorInputFor(const Frame& frame) const {
   input.frame = &frame;
   if (!ignore_mask_.empty() && ignore_mask_.size() == frame.image.size()) input.ignore_mask = ignore_mask_;
   input.regions_of_interest = next_regions_;
+  input.camera = &components_.camera;
+  input.uuv = &components_.uuv;
   return input;
 }
 

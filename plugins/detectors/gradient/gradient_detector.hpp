@@ -9,6 +9,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "docksight/detection/blob_finder.hpp"
+#include "docksight/detection/led_shape.hpp"
 #include "docksight/detection/mono_image.hpp"
 #include "docksight/detection/percentile.hpp"
 #include "docksight/detection/search_windows.hpp"
@@ -34,6 +35,9 @@ struct GradientParameters final {
   double max_area_fraction{};
   double weight{};
   core::ChannelChoice channel = core::ChannelChoice::Luminance;
+  double core_min_contrast_fraction{};
+  core::LedShapeRules shape;
+  double peak_margin_fraction{};
   int full_scan_interval_frames{};
 };
 
@@ -52,12 +56,16 @@ class GradientDetector final : public core::LedDetector {
   const std::vector<std::vector<cv::Point>>& lastBlobPixels() const { return last_pixels_; }
   std::optional<int> lastFullScanThreshold() const { return full_scan_threshold_; }
   bool lastScanWasFullFrame() const { return last_scan_full_; }
+  // The channel the last frame's gradient was taken of (`auto` resolved).
+  core::ChannelChoice lastChannel() const { return channel_.lastChannel(); }
   // The blurred gradient image of the last call (valid inside the processed windows).
   const cv::Mat& lastBlurredGradient() const { return blurred_; }
   // Diagnostics and benchmarks: compute the gradient image with the plain OpenCV operations.
   void setFusedGradientEnabled(bool enabled) { gradient_image_.setFusedEnabled(enabled); }
 
  private:
+  // The Sobel kernel for a camera at `scene_scale` (see core::sceneScale).
+  static int scaledKernel(int reference_px, double scene_scale);
   // The gradient scale for this frame's bit depth.
   double effectiveScale(double full_scale) const;
 
@@ -69,7 +77,7 @@ class GradientDetector final : public core::LedDetector {
   core::ScanScheduler scheduler_;
   std::optional<int> full_scan_threshold_;
   bool last_scan_full_ = false;
-  cv::Mat mono_buffer_;
+  core::DetectionChannel channel_;
   cv::Mat blurred_;
   std::vector<core::BlobMeasurement> measurements_;
   std::vector<std::vector<cv::Point>> last_pixels_;

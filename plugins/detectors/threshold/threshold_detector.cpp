@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "docksight/detection/scene_scale.hpp"
 #include "plugin_metadata.hpp"
 
 namespace docksight::plugins::threshold {
@@ -13,6 +14,7 @@ using core::Status;
 const core::ParameterBinder<ThresholdParameters>& thresholdParameterBinder() {
   using P = ThresholdParameters;
   using Rules = core::ThresholdCertaintyRules;
+  using Shape = core::LedShapeRules;
   static const core::ParameterBinder<P> binder(
       core::schemaFromMetadataJson(kMetadataJson),
       {{"percentile", &P::percentile},
@@ -27,6 +29,11 @@ const core::ParameterBinder<ThresholdParameters>& thresholdParameterBinder() {
        {"medium_min_area_px", {&P::certainty, &Rules::medium_min_area_px}},
        {"full_area_px", {&P::certainty, &Rules::full_area_px}},
        {"channel", core::ParameterField<P>::choice(&P::channel, core::channelChoices())},
+       {"core_min_contrast_fraction", &P::core_min_contrast_fraction},
+       {"halo_area_ratio", {&P::shape, &Shape::halo_area_ratio}},
+       {"surface_min_area_px", {&P::shape, &Shape::surface_min_area_px}},
+       {"max_elongation", {&P::shape, &Shape::max_elongation}},
+       {"elongation_min_area_px", {&P::shape, &Shape::elongation_min_area_px}},
        {"full_scan_interval_frames", &P::full_scan_interval_frames}});
   return binder;
 }
@@ -43,14 +50,16 @@ Result<std::vector<core::Detection>> ThresholdDetector::detect(const core::Detec
     return Status::error(std::string(kPluginId) + " detector: " + problem);
   }
   const core::Frame& frame = *input.frame;
-  const cv::Mat mono = core::monoImage(frame.image, parameters_.channel, mono_buffer_);
+  const cv::Mat mono = channel_.compute(frame, parameters_.channel, input.uuv, parameters_.core_min_contrast_fraction);
   const double full_scale = core::inputFullScale(frame);
   const cv::Size size = mono.size();
+  // Pixel sizes are stated at the reference camera; this camera's LEDs image larger or smaller.
+  const double scale = core::sceneScale(input.camera);
 
   core::BlobFinderSettings settings;
-  settings.erode_px = parameters_.erode_px;
-  settings.dilate_px = parameters_.dilate_px;
-  settings.min_area_px = parameters_.min_area_px;
+  settings.erode_px = core::scaledLength_px(parameters_.erode_px, scale);
+  settings.dilate_px = core::scaledLength_px(parameters_.dilate_px, scale);
+  settings.min_area_px = static_cast<int>(std::lround(core::scaledArea_px(parameters_.min_area_px, scale)));
   settings.max_area_px = parameters_.max_area_fraction > 0.0
       ? static_cast<long long>(std::floor(parameters_.max_area_fraction * static_cast<double>(size.area())))
       : -1;
@@ -81,19 +90,31 @@ Result<std::vector<core::Detection>> ThresholdDetector::detect(const core::Detec
     settings.weight_level = threshold;
     // Grown by the erode/dilate reach so that a blob inside a window is found exactly as a
     // full-frame scan would find it.
-    const int margin = parameters_.erode_px + parameters_.dilate_px + 2;
+    const int margin = settings.erode_px + settings.dilate_px + 2;
     for (const cv::Rect& window : core::searchWindows(input.regions_of_interest, size, margin)) {
       blobs_.find(mono, threshold, mono, input.ignore_mask, window, settings, measurements_);
     }
   }
 
+  core::ThresholdCertaintyRules rules = parameters_.certainty;
+  rules.bright_min_area_px = core::scaledArea_px(rules.bright_min_area_px, scale);
+  rules.medium_min_area_px = core::scaledArea_px(rules.medium_min_area_px, scale);
+  rules.full_area_px = core::scaledArea_px(rules.full_area_px, scale);
+  // The glow around a core is followed out to half the threshold, at most as far as a blob
+  // may reach before it counts as a surface.
+  const int max_glow_px = static_cast<int>(std::ceil(std::sqrt(core::scaledArea_px(parameters_.shape.surface_min_area_px, scale))));
   std::vector<core::Detection> detections;
   detections.reserve(measurements_.size());
   for (core::BlobMeasurement& blob : measurements_) {
     if (!last_scan_full_ && !core::insideAny(input.regions_of_interest, blob.centroid_px)) continue;
-    const double certainty = core::thresholdCertainty(blob.mean_intensity, blob.area_px, full_scale,
-                                                      parameters_.certainty);
+    const core::LedShapeAssessment shape = core::assessLedShape(blob, input.camera, scale, parameters_.shape);
+    if (!core::isLed(shape.shape)) continue;
+    blob.centroid_px = shape.centroid_px;
+    const double certainty = core::thresholdCertainty(blob.mean_intensity, blob.area_px, full_scale, rules);
     detections.push_back(core::detectionFromBlob(blob, full_scale, certainty, kPluginId));
+    if (blob.saturated_fraction > 0.0) {
+      detections.back().halo_radius_px = core::glowRadius_px(mono, blob.centroid_px, 0.5 * threshold, max_glow_px);
+    }
     if (keep_pixels_) last_pixels_.push_back(std::move(blob.pixels));
   }
   return detections;

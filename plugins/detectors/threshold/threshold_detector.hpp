@@ -10,6 +10,7 @@
 
 #include "docksight/detection/blob_finder.hpp"
 #include "docksight/detection/certainty.hpp"
+#include "docksight/detection/led_shape.hpp"
 #include "docksight/detection/mono_image.hpp"
 #include "docksight/detection/percentile.hpp"
 #include "docksight/detection/search_windows.hpp"
@@ -28,6 +29,8 @@ struct ThresholdParameters final {
   double max_area_fraction{};
   core::ThresholdCertaintyRules certainty;
   core::ChannelChoice channel = core::ChannelChoice::Luminance;
+  double core_min_contrast_fraction{};
+  core::LedShapeRules shape;
   int full_scan_interval_frames{};
 };
 
@@ -48,6 +51,8 @@ class ThresholdDetector final : public core::LedDetector {
   // The threshold the last full-frame scan used (window scans reuse it); empty before one.
   std::optional<int> lastFullScanThreshold() const { return full_scan_threshold_; }
   bool lastScanWasFullFrame() const { return last_scan_full_; }
+  // The channel the last frame was thresholded in (`auto` resolved).
+  core::ChannelChoice lastChannel() const { return channel_.lastChannel(); }
 
  private:
   ThresholdParameters parameters_;
@@ -57,7 +62,7 @@ class ThresholdDetector final : public core::LedDetector {
   core::ScanScheduler scheduler_;
   std::optional<int> full_scan_threshold_;
   bool last_scan_full_ = false;
-  cv::Mat mono_buffer_;
+  core::DetectionChannel channel_;
   std::vector<core::BlobMeasurement> measurements_;
   std::vector<std::vector<cv::Point>> last_pixels_;
 };

@@ -7,6 +7,8 @@
 #include <opencv2/core.hpp>
 
 #include "benchmark_scene.hpp"
+#include "colour_scene.hpp"
+#include "docksight/detection/scene_scale.hpp"
 #include "docksight/detection/fusion.hpp"
 #include "gradient_detector.hpp"
 #include "reference_chain.hpp"
@@ -49,6 +51,59 @@ const Frame& benchFrame12Bit(int width) {
 }
 
 void setSingleCore() { cv::setNumThreads(1); }
+
+// A colour camera's frame of eight blue LEDs with saturated cores and wide halos on
+// green-brown water, a lit white surface behind them (colour_scene.hpp), 8-bit BGR, with the
+// camera (same field of view as the pool camera) and a blue-LED model, so that `auto` takes
+// the blue-contrast channel.
+struct ColourBench {
+  Frame frame;
+  CameraModel camera;
+  UuvModel uuv;
+};
+
+const ColourBench& colourBench(int width) {
+  static std::map<int, ColourBench> benches;
+  auto it = benches.find(width);
+  if (it != benches.end()) return it->second;
+  ColourBench bench;
+  ColourScene scene;
+  scene.size = {width, static_cast<int>(std::lround(width * 1040.0 / 1392.0))};
+  const double focal_px = 700.0 * width / 720.0;
+  scene.leds = ledRing(scene.size, 8, focal_px / 700.0);
+  const double s = focal_px / 700.0;
+  scene.surfaces = {{cv::Rect(static_cast<int>(scene.size.width / 2 - 60 * s), static_cast<int>(scene.size.height / 2 - 40 * s),
+                              static_cast<int>(120 * s), static_cast<int>(80 * s)), 320.0}};
+  bench.frame.image = renderColour(scene);
+  bench.frame.significant_bits = 8;
+  bench.camera = CameraModel(scene.size.width, scene.size.height, scene.size.width / 2.0, scene.size.height / 2.0,
+                             focal_px, focal_px);
+  bench.camera.pixel_format = PixelFormat::Bgr8;
+  for (int i = 0; i < 8; ++i) {
+    Led led;
+    led.id = "ring" + std::to_string(i);
+    led.colour = LedColour::Blue;
+    bench.uuv.leds.push_back(led);
+  }
+  return benches.emplace(width, std::move(bench)).first->second;
+}
+
+template <typename Detector>
+void runColourAlone(benchmark::State& state, const ColourBench& bench) {
+  cv::setNumThreads(1);
+  Detector detector;
+  DetectorInput input;
+  input.frame = &bench.frame;
+  input.camera = &bench.camera;
+  input.uuv = &bench.uuv;
+  std::size_t found = 0;
+  for (auto _ : state) {
+    auto detections = detector.detect(input);
+    found = detections.isOk() ? detections->size() : 0;
+    benchmark::DoNotOptimize(found);
+  }
+  state.counters["candidates"] = static_cast<double>(found);
+}
 
 // One detector alone on one frame, full-frame scans.
 template <typename Detector>
@@ -107,6 +162,38 @@ void runBoth(benchmark::State& state, bool windows) {
 void BM_BothPlusFusion(benchmark::State& state) { runBoth(state, false); }
 void BM_BothPlusFusion_FiveWindows(benchmark::State& state) { runBoth(state, true); }
 
+void BM_Threshold_BlueBgr(benchmark::State& state) {
+  runColourAlone<ThresholdDetector>(state, colourBench(static_cast<int>(state.range(0))));
+}
+void BM_Gradient_BlueBgr(benchmark::State& state) {
+  runColourAlone<GradientDetector>(state, colourBench(static_cast<int>(state.range(0))));
+}
+
+// Both detectors in the blue-contrast channel plus fusion: the pool camera's path.
+void BM_BothPlusFusion_BlueBgr(benchmark::State& state) {
+  setSingleCore();
+  const ColourBench& bench = colourBench(static_cast<int>(state.range(0)));
+  ThresholdDetector threshold;
+  GradientDetector gradient;
+  DetectorInput input;
+  input.frame = &bench.frame;
+  input.camera = &bench.camera;
+  input.uuv = &bench.uuv;
+  const FusionParameters fusion = fusionParameterBinder().defaults();
+  const double scale = sceneScale(&bench.camera);
+  std::size_t fused_count = 0;
+  for (auto _ : state) {
+    auto a = threshold.detect(input);
+    auto b = gradient.detect(input);
+    std::vector<Detection> candidates = a.value();
+    candidates.insert(candidates.end(), b->begin(), b->end());
+    const auto fused = fuseDetections(std::move(candidates), fusion, scale);
+    fused_count = fused.size();
+    benchmark::DoNotOptimize(fused_count);
+  }
+  state.counters["fused"] = static_cast<double>(fused_count);
+}
+
 // The plain chains: what a user would write with OpenCV for the same steps.
 void BM_Reference_Threshold(benchmark::State& state) {
   setSingleCore();
@@ -163,6 +250,9 @@ BENCHMARK(BM_Threshold_12Bit)->Arg(1392)->Arg(696)->Unit(benchmark::kMillisecond
 BENCHMARK(BM_Gradient_12Bit)->Arg(1392)->Arg(696)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BothPlusFusion)->Arg(1392)->Arg(696)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BothPlusFusion_FiveWindows)->Arg(1392)->Arg(696)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Threshold_BlueBgr)->Arg(1392)->Arg(720)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Gradient_BlueBgr)->Arg(1392)->Arg(720)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BothPlusFusion_BlueBgr)->Arg(1392)->Arg(720)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Reference_Threshold)->Arg(1392)->Arg(696)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Reference_Gradient)->Arg(1392)->Arg(696)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GradientImage_Fused)->Arg(1392)->Arg(696)->Unit(benchmark::kMillisecond);

@@ -41,6 +41,11 @@ struct BlobMeasurement final {
   double saturated_fraction = 0.0;
   double mean_level = 0.0;             // of the level image (= intensity for threshold)
   double peak_level = 0.0;
+  // The saturated pixels' own centroid (unweighted; meaningful when saturated_fraction > 0):
+  // an LED's core inside its halo.
+  cv::Point2d saturated_centroid_px;
+  // Second central moments of the blob's pixel positions (unweighted), px^2: its shape.
+  double moment_xx_px2 = 0.0, moment_yy_px2 = 0.0, moment_xy_px2 = 0.0;
   std::vector<cv::Point> pixels;       // only with keep_pixels
 };
 
@@ -89,6 +94,9 @@ class BlobFinder final {
   struct Accumulator {
     double weight = 0.0, sum_x = 0.0, sum_y = 0.0, sum_intensity = 0.0, sum_level = 0.0;
     double peak_intensity = 0.0, peak_level = 0.0, min_intensity = 0.0;
+    double saturated_x = 0.0, saturated_y = 0.0;
+    // Positions relative to the window, so that the moments keep their precision.
+    double plain_x = 0.0, plain_y = 0.0, plain_xx = 0.0, plain_yy = 0.0, plain_xy = 0.0;
     int saturated = 0, count = 0;
   };
   std::vector<Accumulator> accumulators_;

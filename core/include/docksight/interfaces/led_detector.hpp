@@ -6,11 +6,13 @@
 #include <QtPlugin>
 #include <opencv2/core/mat.hpp>
 
+#include "docksight/camera_model.hpp"
 #include "docksight/detection.hpp"
 #include "docksight/frame.hpp"
 #include "docksight/interfaces/plugin_context.hpp"
 #include "docksight/parameters.hpp"
 #include "docksight/status.hpp"
+#include "docksight/uuv_model.hpp"
 
 namespace docksight::core {
 
@@ -20,6 +22,12 @@ struct DetectorInput final {
   cv::Mat ignore_mask;
   // Windows to search (predicted LED positions). Empty: the whole frame.
   std::vector<cv::Rect> regions_of_interest;
+  // The models the pipeline believes (may be null: a detector then works as for the default
+  // camera and white LEDs). The camera scales pixel sizes and undistorts blob shapes; the UUV
+  // model's LED colours choose the `auto` channel. Appended last so that the leading members
+  // keep their layout.
+  const CameraModel* camera = nullptr;
+  const UuvModel* uuv = nullptr;
 };
 
 class LedDetector {

@@ -1,0 +1,49 @@
+#pragma once
+// The colour-contrast channel for coloured LEDs: how much more of the LED's colour a pixel
+// holds than of either other colour, C = L - max(O1, O2), clipped at 0. Water with a
+// green-brown cast, pool walls and a lit white surface hold about as much blue as green or
+// red, or less, and fall to (almost) nothing; a blue LED's halo stays.
+//
+// A sensor that clips loses the colour: an LED's core is saturated white, and the pixels
+// where the LED's channel clipped understate the contrast. Those pixels are filled per
+// connected region from the contrast just outside it, the region's ring: a region ringed by
+// the LED's colour (mean ring contrast at least min_ring_contrast_fraction of full scale) is
+// an LED core and becomes full scale; a region ringed by white or the water's colour (a lit
+// white surface, a white reflection) takes its ring's low contrast and disappears.
+#include <cstdint>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+namespace docksight::core {
+
+class ColourContrast final {
+ public:
+  // `bgr`: CV_8UC3 or CV_16UC3; `colour_index`: 0 blue, 1 green, 2 red; `full_scale`: the
+  // largest pixel value (2^significant_bits - 1). `out` becomes the single-channel contrast
+  // image of the same depth.
+  void compute(const cv::Mat& bgr, int colour_index, double full_scale, double min_ring_contrast_fraction,
+               cv::Mat& out);
+
+  // Regions where the LED's channel clipped in the last frame, and how each was filled.
+  struct ClippedRegion {
+    int area_px = 0;
+    double ring_contrast = 0.0;  // mean contrast of the pixels bordering the region
+    bool led_core = false;       // filled with full scale
+  };
+  const std::vector<ClippedRegion>& lastClippedRegions() const { return regions_; }
+
+ private:
+  template <typename Pixel>
+  void contrastPass(const cv::Mat& bgr, int colour_index, int clip_level, cv::Mat& out);
+  template <typename Pixel>
+  void fillClippedRegions(cv::Mat& out, int full_scale, double min_ring_contrast);
+
+  std::vector<int> clipped_;            // pixel indices (y * width + x) where the LED channel clipped
+  std::vector<std::uint8_t> state_;     // per pixel: 0 other, 1 clipped, 2 clipped and visited
+  std::vector<int> stack_;
+  std::vector<int> component_;
+  std::vector<ClippedRegion> regions_;
+};
+
+}  // namespace docksight::core

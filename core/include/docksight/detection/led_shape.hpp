@@ -1,0 +1,61 @@
+#pragma once
+// What an LED's blob looks like, as rules both detectors apply to their blobs: an LED imaged
+// as a saturated core inside a wide glow is one LED at the core's centre; a blob larger than
+// any LED without such a core is a lit surface; a blob much longer than wide (after the
+// lens's distortion is undone) is an edge or a line. Each rule's number is a parameter of the
+// detector's metadata.json; areas are stated at the reference camera (scene_scale.hpp).
+#include <opencv2/core/mat.hpp>
+
+#include "docksight/camera_model.hpp"
+#include "docksight/detection/blob_finder.hpp"
+
+namespace docksight::core {
+
+struct LedShapeRules final {
+  // A blob at least this many times the area of its saturated pixels is a core in its halo:
+  // its centroid is the core's (0: centroids are never moved to the core).
+  double halo_area_ratio{};
+  // Blobs larger than this (reference px) are LEDs only as a halo around a compact core.
+  double surface_min_area_px{};
+  // Blobs whose principal axes (after undistortion) differ by more than this ratio are not
+  // LEDs (0: no limit) ...
+  double max_elongation{};
+  // ... when they have at least this many pixels (reference px); smaller ones have too few
+  // pixels for a shape.
+  double elongation_min_area_px{};
+};
+
+enum class LedShape {
+  Spot = 1,  // an LED: keep the blob's centroid
+  Halo,      // an LED: a saturated core in its glow; the centroid moves to the core
+  Surface,   // too large for an LED and no compact core: a lit surface
+  Line,      // too elongated: an edge, a line, an arc of a ring
+};
+
+struct LedShapeAssessment final {
+  LedShape shape = LedShape::Spot;
+  cv::Point2d centroid_px;  // where the LED is (Spot, Halo)
+  double elongation = 1.0;  // ratio of the principal axes after undistortion
+};
+
+// `camera` may be null (no undistortion); `scale`: sceneScale() of the camera.
+LedShapeAssessment assessLedShape(const BlobMeasurement& blob, const CameraModel* camera, double scale,
+                                  const LedShapeRules& rules);
+
+// Principal-axis ratio of the blob's pixel spread, with the lens's distortion undone around
+// its centroid (the local Jacobian of the undistortion applied to the spread).
+double undistortedElongation(const BlobMeasurement& blob, const CameraModel* camera);
+
+// Radius at which `channel` falls below `level` around `centre`: the mean over eight
+// directions, each walked at most `max_radius_px`. 0 when the centre itself is below.
+double glowRadius_px(const cv::Mat& channel, const cv::Point2d& centre, double level, int max_radius_px);
+
+// True when `channel` at the blob's centroid is brighter, by more than `margin` (pixel units),
+// than at eight points around it just outside the blob (half its bounding box's larger side
+// plus 2 px), each read as a 3 x 3 mean. An LED, or a ring of gradient around one, is; a hit
+// on the edge or the corner of a lit surface has the brighter surface beside it.
+bool centrallyPeaked(const cv::Mat& channel, const BlobMeasurement& blob, double margin);
+
+bool isLed(LedShape shape);
+
+}  // namespace docksight::core
