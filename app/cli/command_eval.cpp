@@ -38,6 +38,8 @@ struct DetectionScore {
   std::size_t frames_all_right = 0;
   std::size_t frames_wrong_valid = 0;
   std::size_t frames_wrong_invalid = 0;
+  std::size_t fused = 0;       // fused detections
+  std::size_t not_at_led = 0;  // of those, near no visible LED
   std::size_t frames_ambiguous = 0;
   std::size_t frames_unidentified = 0;
 
@@ -62,6 +64,12 @@ struct DetectionScore {
       }
       found_any += any;
       found_reported += rep;
+    }
+    for (const auto& detection : result.detections) {
+      ++fused;
+      bool at_led = false;
+      for (const auto& led : truth.leds) at_led = at_led || (led.visible && near(detection, led));
+      not_at_led += !at_led;
     }
     for (std::size_t i = 0; i < result.detections.size(); ++i) {
       if (!reported_flag[i]) continue;
@@ -94,6 +102,8 @@ struct DetectionScore {
                        {"visible_leds", static_cast<qint64>(visible_leds)},
                        {"recall_any_detection", ratio(found_any, visible_leds)},
                        {"recall_reported", ratio(found_reported, visible_leds)},
+                       {"fused_detections", static_cast<qint64>(fused)},
+                       {"non_led_share", ratio(not_at_led, fused)},
                        {"false_reported_per_frame", frames ? static_cast<double>(false_reported) / frames : 0.0},
                        {"identification_accuracy", ratio(identified_right, identified)},
                        {"frames_all_identities_right", ratio(frames_all_right, frames)},
@@ -254,6 +264,9 @@ int runEvalCommand(const QStringList& arguments) {
               detection_json.value("recall_any_detection").toDouble(), detection_json.value("recall_reported").toDouble(),
               detection_json.value("false_reported_per_frame").toDouble(),
               detection_json.value("identification_accuracy").toDouble());
+  std::printf("Detections: %lld fused, share near no visible LED %.3f\n",
+              static_cast<long long>(detection_json.value("fused_detections").toInteger()),
+              detection_json.value("non_led_share").toDouble());
   std::printf("Identification by frame: all right %.4f, a wrong identity with a valid pose %.4f, with no valid pose "
               "%.4f, ambiguous %.4f, unidentified %.4f\n",
               detection_json.value("frames_all_identities_right").toDouble(),
