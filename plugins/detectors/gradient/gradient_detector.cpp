@@ -54,13 +54,6 @@ Status GradientDetector::setParameters(const core::ParameterSet& parameters) {
   return Status::ok();
 }
 
-int GradientDetector::scaledKernel(int reference_px, double scene_scale) {
-  if (scene_scale == 1.0) return reference_px;
-  // The odd size nearest the scaled one, within what Sobel offers.
-  const int nearest_odd = 2 * static_cast<int>(std::lround((reference_px * scene_scale - 1.0) / 2.0)) + 1;
-  return std::clamp(nearest_odd, 3, 7);
-}
-
 double GradientDetector::effectiveScale(double full_scale) const {
   // gradient_scale is stated for 8-bit frames; a deeper frame's derivatives are larger by
   // full_scale / 255 for the same scene.
@@ -80,7 +73,9 @@ Result<std::vector<core::Detection>> GradientDetector::detect(const core::Detect
   blurred_.create(size, CV_8UC1);
   // Pixel sizes are stated at the reference camera; this camera's LEDs image larger or smaller.
   const double scene_scale = core::sceneScale(input.camera);
-  const int kernel_px = scaledKernel(parameters_.sobel_kernel_px, scene_scale);
+  // The Sobel kernel estimates a derivative and stays as set (the fused pass exists for size
+  // 5 only); the blur and the morphology carry the LED's image size.
+  const int kernel_px = parameters_.sobel_kernel_px;
   const int blur_px = core::scaledLength_px(parameters_.blur_px, scene_scale);
 
   core::BlobFinderSettings settings;

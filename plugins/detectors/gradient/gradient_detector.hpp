@@ -64,8 +64,6 @@ class GradientDetector final : public core::LedDetector {
   void setFusedGradientEnabled(bool enabled) { gradient_image_.setFusedEnabled(enabled); }
 
  private:
-  // The Sobel kernel for a camera at `scene_scale` (see core::sceneScale).
-  static int scaledKernel(int reference_px, double scene_scale);
   // The gradient scale for this frame's bit depth.
   double effectiveScale(double full_scale) const;
 
