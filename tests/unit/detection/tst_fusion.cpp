@@ -21,6 +21,37 @@ class TestFusion final : public QObject {
   Q_OBJECT
 
  private Q_SLOTS:
+  // A candidate inside the glow around a more certain LED's saturated core is that LED (the
+  // gradient detector's ring of hits around a halo), however far beyond the separation.
+  void mergesInsideAHalo_data() {
+    QTest::addColumn<double>("distance");
+    QTest::addColumn<double>("halo_radius");
+    QTest::addColumn<double>("factor");
+    QTest::addColumn<double>("scale");
+    QTest::addColumn<int>("expected_count");
+    QTest::newRow("ring hit inside the halo") << 12.0 << 10.0 << 1.5 << 1.0 << 1;
+    QTest::newRow("beyond the halo") << 16.0 << 10.0 << 1.5 << 1.0 << 2;
+    QTest::newRow("no halo measured: separation alone") << 12.0 << 0.0 << 1.5 << 1.0 << 2;
+    QTest::newRow("factor 0: separation alone") << 12.0 << 10.0 << 0.0 << 1.0 << 2;
+    QTest::newRow("separation scaled by the camera") << 9.0 << 0.0 << 0.0 << 2.0 << 1;
+    QTest::newRow("separation at the reference camera") << 9.0 << 0.0 << 0.0 << 1.0 << 2;
+  }
+  void mergesInsideAHalo() {
+    QFETCH(double, distance);
+    QFETCH(double, halo_radius);
+    QFETCH(double, factor);
+    QFETCH(double, scale);
+    QFETCH(int, expected_count);
+    FusionParameters parameters;
+    parameters.separation_px = 6.0;
+    parameters.halo_merge_factor = factor;
+    Detection core = candidate(100.0, 100.0, 1.0, "threshold", 60.0);
+    core.halo_radius_px = halo_radius;
+    const auto fused = fuseDetections({core, candidate(100.0 + distance, 100.0, 0.3, "gradient")}, parameters, scale);
+    QCOMPARE(static_cast<int>(fused.size()), expected_count);
+    QCOMPARE(fused.front().centroid_px, core.centroid_px);
+    if (expected_count == 1) QCOMPARE(fused.front().detectors, (std::vector<std::string>{"threshold", "gradient"}));
+  }
   void mergesCloserThanSeparation_data() {
     QTest::addColumn<double>("distance");
     QTest::addColumn<double>("separation");
