@@ -14,21 +14,12 @@
 #include <Eigen/Core>
 
 #include "docksight/pose.hpp"
-#include "docksight/pose/euler_derivatives.hpp"
+#include "docksight/pose/euler_least_squares.hpp"
 #include "docksight/status.hpp"
 
 namespace docksight::core {
 
-using Matrix9d = Eigen::Matrix<double, 9, 9>;
 using Matrix39d = Eigen::Matrix<double, 3, 9>;
-
-struct WattLsqOptions final {
-  double step_tolerance_rad = 1e-4;     // converged when |Delta| is below this (the report's)
-  int max_iterations = 50;
-  double max_newton_step_rad = 0.5;     // Delta_max: a longer plain Newton step is restricted
-  bool allow_restricted_step = true;    // false: plain Newton only (for comparison)
-  bool sort_and_weight = true;          // false: the report's unsorted, unweighted variant
-};
 
 struct WattLsqResult final {
   bool converged = false;
@@ -58,14 +49,14 @@ class WattLsqSolver final {
   // Minimises S from `start` (roll, pitch, yaw).
   WattLsqResult solve(const Eigen::Vector3d& start) const;
 
-  const Matrix9d& normalMatrix() const { return btb_; }
+  const Matrix9d& normalMatrix() const { return cost_.quadratic; }
   const WattLsqOptions& options() const { return options_; }
   void setOptions(const WattLsqOptions& options) { options_ = options; }
   int groupCount() const { return groups_; }
 
  private:
   WattLsqOptions options_;
-  Matrix9d btb_ = Matrix9d::Zero();
+  EulerQuadraticCost cost_;             // B^T B only: one camera at the origin has no linear term
   Matrix39d xi_ = Matrix39d::Zero();    // Xi
   double sigma_ = 0.0;
   int groups_ = 0;
