@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "docksight/pose/reprojection.hpp"
+#include "docksight/pose/rig_view.hpp"
 
 namespace docksight::core {
 
@@ -20,35 +21,42 @@ struct NormalEquations final {
   double chi_square = 0.0;
 };
 
-bool chiSquare(const CameraModel& camera, const PoseObservations& obs, const Eigen::Matrix3d& a,
-               const Eigen::Vector3d& t, double& chi_square) {
+bool chiSquare(std::span<const RigView> views, const Eigen::Matrix3d& a, const Eigen::Vector3d& t, double& chi_square) {
   chi_square = 0.0;
-  for (std::size_t i = 0; i < obs.size(); ++i) {
-    Eigen::Vector2d pixel;
-    if (!projectWithJacobian(camera, t + a * obs.body_m[i], pixel, nullptr)) return false;
-    chi_square += (pixel - obs.pixel[i]).squaredNorm() / (obs.sigma_px[i] * obs.sigma_px[i]);
+  for (const RigView& view : views) {
+    const PoseObservations& obs = *view.observations;
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      Eigen::Vector2d pixel;
+      if (!projectWithJacobian(*view.camera, view.toCamera(t + a * obs.body_m[i]), pixel, nullptr)) return false;
+      chi_square += (pixel - obs.pixel[i]).squaredNorm() / (obs.sigma_px[i] * obs.sigma_px[i]);
+    }
   }
   return true;
 }
 
-bool normalEquations(const CameraModel& camera, const PoseObservations& obs, const Eigen::Matrix3d& a,
-                     const Eigen::Vector3d& t, NormalEquations& eq) {
+bool normalEquations(std::span<const RigView> views, const Eigen::Matrix3d& a, const Eigen::Vector3d& t,
+                     NormalEquations& eq) {
   eq = NormalEquations{};
-  for (std::size_t i = 0; i < obs.size(); ++i) {
-    const Eigen::Vector3d ax = a * obs.body_m[i];
-    Eigen::Vector2d pixel;
-    Matrix23d jc;
-    if (!projectWithJacobian(camera, t + ax, pixel, &jc)) return false;
-    Eigen::Matrix3d skew;
-    skew << 0.0, -ax.z(), ax.y(), ax.z(), 0.0, -ax.x(), -ax.y(), ax.x(), 0.0;
-    const double inv_sigma = 1.0 / obs.sigma_px[i];
-    Matrix26d j;
-    j.leftCols<3>() = jc * inv_sigma;
-    j.rightCols<3>() = -jc * skew * inv_sigma;
-    const Eigen::Vector2d r = (pixel - obs.pixel[i]) * inv_sigma;
-    eq.jtj.noalias() += j.transpose() * j;
-    eq.jtr.noalias() += j.transpose() * r;
-    eq.chi_square += r.squaredNorm();
+  for (const RigView& view : views) {
+    const PoseObservations& obs = *view.observations;
+    const Eigen::Matrix3d to_camera = view.rotation.transpose();
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      const Eigen::Vector3d ax = a * obs.body_m[i];
+      Eigen::Vector2d pixel;
+      Matrix23d jc;
+      if (!projectWithJacobian(*view.camera, view.toCamera(t + ax), pixel, &jc)) return false;
+      const Matrix23d jt = jc * to_camera;  // d pixel / d common-frame point
+      Eigen::Matrix3d skew;
+      skew << 0.0, -ax.z(), ax.y(), ax.z(), 0.0, -ax.x(), -ax.y(), ax.x(), 0.0;
+      const double inv_sigma = 1.0 / obs.sigma_px[i];
+      Matrix26d j;
+      j.leftCols<3>() = jt * inv_sigma;
+      j.rightCols<3>() = -jt * skew * inv_sigma;
+      const Eigen::Vector2d r = (pixel - obs.pixel[i]) * inv_sigma;
+      eq.jtj.noalias() += j.transpose() * j;
+      eq.jtr.noalias() += j.transpose() * r;
+      eq.chi_square += r.squaredNorm();
+    }
   }
   return true;
 }
@@ -63,9 +71,14 @@ Eigen::Matrix3d exponential(const Eigen::Vector3d& w) {
 
 RefinementResult refinePose(const CameraModel& camera, const PoseObservations& obs, const Pose& start,
                             const RefinementOptions& options) {
+  const RigView view = viewAtOrigin(camera, obs);
+  return refineRigPose({&view, 1}, start, options);
+}
+
+RefinementResult refineRigPose(std::span<const RigView> views, const Pose& start, const RefinementOptions& options) {
   RefinementResult result;
   result.pose = start;
-  if (obs.size() < 3) {
+  if (sightingCount(views) < 3) {
     result.message = "refinement: at least 3 LEDs are needed";
     return result;
   }
@@ -76,7 +89,7 @@ RefinementResult refinePose(const CameraModel& camera, const PoseObservations& o
   Eigen::Matrix3d a = start.rotation();
   Eigen::Vector3d t = start.position_m;
   NormalEquations eq;
-  if (!normalEquations(camera, obs, a, t, eq)) {
+  if (!normalEquations(views, a, t, eq)) {
     result.message = "refinement: an LED does not project at the starting pose";
     return result;
   }
@@ -98,7 +111,7 @@ RefinementResult refinePose(const CameraModel& camera, const PoseObservations& o
       const Eigen::Matrix3d a_new = exponential(delta.tail<3>()) * a;
       const Eigen::Vector3d t_new = t + delta.head<3>();
       double chi_new = 0.0;
-      if (delta.allFinite() && chiSquare(camera, obs, a_new, t_new, chi_new) && chi_new <= eq.chi_square) {
+      if (delta.allFinite() && chiSquare(views, a_new, t_new, chi_new) && chi_new <= eq.chi_square) {
         accepted = true;
         a = a_new;
         t = t_new;
@@ -114,7 +127,7 @@ RefinementResult refinePose(const CameraModel& camera, const PoseObservations& o
       result.converged = true;
       break;
     }
-    if (!normalEquations(camera, obs, a, t, eq)) {
+    if (!normalEquations(views, a, t, eq)) {
       result.message = "refinement: an LED stopped projecting";
       return result;
     }
@@ -127,9 +140,9 @@ RefinementResult refinePose(const CameraModel& camera, const PoseObservations& o
   const Eigen::Quaterniond q(a);
   result.pose = Pose::fromQuaternion(q, t);
   result.chi_square = eq.chi_square;
-  if (const auto rms = reprojectionRms_px(camera, obs, result.pose)) result.rms_px = *rms;
+  if (const auto rms = rigReprojectionRms_px(views, result.pose)) result.rms_px = *rms;
   if (!result.converged) result.message = "refinement: no convergence in " + std::to_string(options.max_iterations) + " iterations";
-  auto information = poseInformation(camera, obs, result.pose);
+  auto information = rigPoseInformation(views, result.pose);
   if (information) {
     auto covariance = covarianceFromInformation(information.value());
     if (covariance) result.covariance = covariance.value();

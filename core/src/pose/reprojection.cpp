@@ -4,7 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "docksight/pose/euler_derivatives.hpp"
+#include "docksight/pose/rig_view.hpp"
 
 namespace docksight::core {
 
@@ -43,25 +43,8 @@ bool projectWithJacobian(const CameraModel& camera, const Eigen::Vector3d& c, Ei
 }
 
 Result<Matrix6d> poseInformation(const CameraModel& camera, const PoseObservations& obs, const Pose& pose) {
-  const Eigen::Vector3d chi(pose.roll_rad, pose.pitch_rad, pose.yaw_rad);
-  const EulerRotation e = eulerRotation(chi, false);
-  Matrix6d information = Matrix6d::Zero();
-  for (std::size_t i = 0; i < obs.size(); ++i) {
-    const Eigen::Vector3d& x = obs.body_m[i];
-    const Eigen::Vector3d c = pose.position_m + e.a * x;
-    Eigen::Vector2d pixel;
-    Matrix23d jc;
-    if (!projectWithJacobian(camera, c, pixel, &jc))
-      return Status::error("pose information: LED " + std::to_string(obs.led_index[i]) + " does not project");
-    Eigen::Matrix3d dc;  // d camera point / d (roll, pitch, yaw)
-    for (int k = 0; k < 3; ++k) dc.col(k) = e.first[k] * x;
-    Matrix26d j;
-    j.leftCols<3>() = jc;
-    j.rightCols<3>() = jc * dc;
-    const double w = 1.0 / (obs.sigma_px[i] * obs.sigma_px[i]);
-    information.noalias() += w * j.transpose() * j;
-  }
-  return information;
+  const RigView view = viewAtOrigin(camera, obs);
+  return rigPoseInformation({&view, 1}, pose);
 }
 
 Result<Matrix6d> covarianceFromInformation(const Matrix6d& information) {
@@ -77,29 +60,13 @@ Result<Matrix6d> covarianceFromInformation(const Matrix6d& information) {
 }
 
 std::optional<double> reprojectionRms_px(const CameraModel& camera, const PoseObservations& obs, const Pose& pose) {
-  if (obs.size() == 0) return std::nullopt;
-  const Eigen::Matrix3d a = pose.rotation();
-  double sum = 0.0;
-  for (std::size_t i = 0; i < obs.size(); ++i) {
-    Eigen::Vector2d pixel;
-    if (!projectWithJacobian(camera, pose.position_m + a * obs.body_m[i], pixel, nullptr)) return std::nullopt;
-    sum += (pixel - obs.pixel[i]).squaredNorm();
-  }
-  return std::sqrt(sum / static_cast<double>(obs.size()));
+  const RigView view = viewAtOrigin(camera, obs);
+  return rigReprojectionRms_px({&view, 1}, pose);
 }
 
 std::optional<double> paraxialRms_px(const CameraModel& camera, const PoseObservations& obs, const Pose& pose) {
-  if (obs.size() == 0) return std::nullopt;
-  const Eigen::Matrix3d a = pose.rotation();
-  double sum = 0.0;
-  for (std::size_t i = 0; i < obs.size(); ++i) {
-    const Eigen::Vector3d c = pose.position_m + a * obs.body_m[i];
-    if (!(c.x() > 0.0)) return std::nullopt;
-    const Eigen::Vector2d misfit(camera.fx_px * (c.y() / c.x() - obs.normalised[i].x()),
-                                 camera.fy_px * (c.z() / c.x() - obs.normalised[i].y()));
-    sum += misfit.squaredNorm();
-  }
-  return std::sqrt(sum / static_cast<double>(obs.size()));
+  const RigView view = viewAtOrigin(camera, obs);
+  return rigParaxialRms_px({&view, 1}, pose);
 }
 
 }  // namespace docksight::core

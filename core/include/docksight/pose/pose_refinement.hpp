@@ -5,11 +5,13 @@
 // 6 x 6 covariance (xi, mu, nu, roll, pitch, yaw) is the inverse information at the solution.
 // Usable after any solver.
 #include <optional>
+#include <span>
 #include <string>
 
 #include "docksight/camera_model.hpp"
 #include "docksight/pose.hpp"
 #include "docksight/pose/pose_observations.hpp"
+#include "docksight/pose/rig_view.hpp"
 #include "docksight/pose_solution.hpp"
 
 namespace docksight::core {
@@ -32,5 +34,10 @@ struct RefinementResult final {
 
 RefinementResult refinePose(const CameraModel& camera, const PoseObservations& observations, const Pose& start,
                             const RefinementOptions& options = {});
+
+// The same over several cameras: the common-frame pose that best fits every view's LEDs
+// (at least three sightings in all); refinePose is this with the one camera's view at the
+// origin.
+RefinementResult refineRigPose(std::span<const RigView> views, const Pose& start, const RefinementOptions& options = {});
 
 }  // namespace docksight::core
