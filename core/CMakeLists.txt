@@ -28,6 +28,7 @@ add_library(docksight_core SHARED
   src/io/csv.cpp
   src/io/json_file.cpp
   src/io/model_files.cpp
+  src/io/rig_file.cpp
   src/io/output_file.cpp
   src/io/recording_description.cpp
   src/io/recording_writer.cpp
