@@ -10,3 +10,4 @@ docksight_add_qtest(tst_led_assignment SOURCES tst_led_assignment.cpp pose_test_
 docksight_add_qtest(tst_pose_error_statistics SOURCES tst_pose_error_statistics.cpp pose_test_support.hpp LABELS pose)
 docksight_add_qtest(tst_pose_consistency SOURCES tst_pose_consistency.cpp pose_test_support.hpp LABELS pose)
 docksight_add_qtest(tst_model_uncertainty SOURCES tst_model_uncertainty.cpp pose_test_support.hpp LABELS pose)
+docksight_add_qtest(tst_multi_camera_solver SOURCES tst_multi_camera_solver.cpp pose_test_support.hpp LABELS pose)
