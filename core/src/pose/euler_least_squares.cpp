@@ -87,10 +87,10 @@ Eigen::Vector3d restrictedStep(const Eigen::Matrix3d& h, const Eigen::Vector3d& 
 }
 
 EulerMinimum minimiseEulerCost(const EulerQuadraticCost& cost, const Eigen::Vector3d& start,
-                               const WattLsqOptions& options, const std::string& who) {
+                               const WattLsqOptions& options, const std::string& prefix) {
   EulerMinimum result;
   if (!start.allFinite()) {
-    result.message = who + ": the starting angles are not finite";
+    result.message = prefix + "the starting angles are not finite";
     return result;
   }
   Eigen::Vector3d chi = start;
@@ -121,7 +121,7 @@ EulerMinimum minimiseEulerCost(const EulerQuadraticCost& cost, const Eigen::Vect
       }
     } else if (!options.allow_restricted_step) {
       result.iterations = iteration;
-      result.message = who + ": Hessian not positive definite and the restricted step is off";
+      result.message = prefix + "Hessian not positive definite and the restricted step is off";
       break;
     }
     if (!accepted && !options.allow_restricted_step) {
@@ -161,7 +161,7 @@ EulerMinimum minimiseEulerCost(const EulerQuadraticCost& cost, const Eigen::Vect
     chi += step;
     result.iterations = iteration;
     if (!chi.allFinite()) {
-      result.message = who + ": the iteration diverged";
+      result.message = prefix + "the iteration diverged";
       break;
     }
     if (step_norm < options.step_tolerance_rad) {
@@ -170,7 +170,7 @@ EulerMinimum minimiseEulerCost(const EulerQuadraticCost& cost, const Eigen::Vect
     }
   }
   if (!result.converged && result.message.empty())
-    result.message = who + ": no convergence in " + std::to_string(options.max_iterations) + " iterations";
+    result.message = prefix + "no convergence in " + std::to_string(options.max_iterations) + " iterations";
   result.iterate = chi;
   if (!chi.allFinite()) {
     result.converged = false;

@@ -137,7 +137,7 @@ WattLsqResult MultiCameraLsq::solve(const Eigen::Vector3d& start) const {
     result.message = "multi-camera: no observations";
     return result;
   }
-  const EulerMinimum minimum = minimiseEulerCost(cost_, start, options_, "multi-camera");
+  const EulerMinimum minimum = minimiseEulerCost(cost_, start, options_, "multi-camera: ");
   result.converged = minimum.converged;
   result.message = minimum.message;
   result.iterations = minimum.iterations;

@@ -112,7 +112,7 @@ WattLsqResult WattLsqSolver::solve(const Eigen::Vector3d& start) const {
     result.message = "watt-lsq: no observations";
     return result;
   }
-  const EulerMinimum minimum = minimiseEulerCost(cost_, start, options_, "watt-lsq");
+  const EulerMinimum minimum = minimiseEulerCost(cost_, start, options_, "watt-lsq: ");
   result.converged = minimum.converged;
   result.message = minimum.message;
   result.iterations = minimum.iterations;

@@ -46,9 +46,9 @@ struct EulerMinimum final {
   double hessian_condition = 0.0;   // smallest / largest eigenvalue of H at the solution
 };
 
-// Minimises `cost` from `start`; `who` begins every message (the solver's name).
+// Minimises `cost` from `start`; `prefix` begins every message ("<solver>: ").
 EulerMinimum minimiseEulerCost(const EulerQuadraticCost& cost, const Eigen::Vector3d& start,
-                               const WattLsqOptions& options, const std::string& who);
+                               const WattLsqOptions& options, const std::string& prefix);
 
 // The restricted step: (H + lambda I) Delta = -G with |Delta| = radius (lambda >= 0), or the
 // Newton step when H is positive definite and that step is inside the radius.
