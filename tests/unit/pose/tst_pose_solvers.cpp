@@ -31,6 +31,8 @@ class TestPoseSolvers final : public QObject {
   void degenerateInputFails();
   void fewerThanThreeLedsFallBackToHoming_data();
   void fewerThanThreeLedsFallBackToHoming();
+  void multiCameraPluginSolvesARig();
+  void singleCameraSolversRefuseARig();
 
  private:
   std::unique_ptr<core::PoseSolver> solver(const std::string& id, const std::string& method = {}, bool refine = false);
@@ -43,7 +45,7 @@ void TestPoseSolvers::initTestCase() {
   registry_ = std::make_unique<core::PluginRegistry>(core::PluginContext{});
   registry_->loadDirectory(pluginDirectory());
   for (const auto& rejected : registry_->rejected()) qWarning("rejected %s: %s", rejected.path.c_str(), rejected.reason.c_str());
-  for (const char* id : {"watt-lsq", "opencv-pnp", "homing"})
+  for (const char* id : {"watt-lsq", "opencv-pnp", "homing", "multi-camera"})
     QVERIFY2(registry_->find(core::PluginKind::Solver, id) != nullptr, id);
 }
 
@@ -267,7 +269,7 @@ void TestPoseSolvers::degenerateInputFails() {
 void TestPoseSolvers::fewerThanThreeLedsFallBackToHoming_data() {
   QTest::addColumn<QString>("id");
   QTest::addColumn<int>("leds");
-  for (const char* id : {"watt-lsq", "opencv-pnp", "homing"})
+  for (const char* id : {"watt-lsq", "opencv-pnp", "homing", "multi-camera"})
     for (int leds : {1, 2}) QTest::newRow(qPrintable(QString("%1 %2").arg(id).arg(leds))) << id << leds;
   QTest::newRow("homing 5") << "homing" << 5;
 }
@@ -292,6 +294,51 @@ void TestPoseSolvers::fewerThanThreeLedsFallBackToHoming() {
   QVERIFY(std::abs(result->elevation_rad - std::asin(nose.z() / nose.norm())) < 1e-12);
   input.correspondences.clear();
   QVERIFY(!s->solve(input).isOk());
+}
+
+void TestPoseSolvers::multiCameraPluginSolvesARig() {
+  auto s = solver("multi-camera", {}, true);
+  QVERIFY(s);
+  QVERIFY(s->solvesMultiCamera());
+  const core::Pose truth = makePose(9.0, 2.0, -1.0, 3.0, 2.0, 185.0);
+  // Two cameras 1 m apart across the docking axis, each seeing some of the LEDs.
+  core::Pose port_mount, starboard_mount;
+  port_mount.position_m = {0.0, -0.5, 0.0};
+  starboard_mount.position_m = {0.0, 0.5, 0.0};
+  core::MultiCameraSolverInput rig;
+  rig.uuv = &uuv_;
+  rig.cameras.push_back({"port", &camera_, port_mount,
+                         test::project(camera_, uuv_, core::Pose::fromRotation(truth.rotation(), truth.position_m - port_mount.position_m), {0, 1, 2})});
+  rig.cameras.push_back({"starboard", &camera_, starboard_mount,
+                         test::project(camera_, uuv_, core::Pose::fromRotation(truth.rotation(), truth.position_m - starboard_mount.position_m), {3, 4})});
+  const auto fused = s->solveMultiCamera(rig);
+  QVERIFY2(fused, fused.isOk() ? "" : fused.error().c_str());
+  QVERIFY2(fused->valid, fused->message.c_str());
+  QCOMPARE(fused->n_leds, 5);
+  QCOMPARE(fused->solver_id, std::string("multi-camera"));
+  QVERIFY(test::positionError(fused->pose, truth) < 1e-9);
+  QVERIFY(test::angleError(fused->pose, truth) < 1e-9);
+  // A single camera through the ordinary interface: the pose watt-lsq gives.
+  core::SolverInput one{&camera_, &uuv_, test::project(camera_, uuv_, truth, test::firstLeds(5)), std::nullopt};
+  const auto alone = s->solve(one);
+  const auto watt = solver("watt-lsq", {}, true)->solve(one);
+  QVERIFY(alone && alone->valid && watt && watt->valid);
+  QVERIFY(test::positionError(alone->pose, watt->pose) < 1e-9);
+  QVERIFY(test::angleError(alone->pose, watt->pose) < 1e-9);
+}
+
+void TestPoseSolvers::singleCameraSolversRefuseARig() {
+  for (const char* id : {"watt-lsq", "opencv-pnp", "homing"}) {
+    auto s = solver(id);
+    QVERIFY(s);
+    QVERIFY(!s->solvesMultiCamera());
+    core::MultiCameraSolverInput rig;
+    rig.uuv = &uuv_;
+    rig.cameras.push_back({"only", &camera_, core::Pose{}, test::project(camera_, uuv_, makePose(6, 0, 0, 0, 0, 180), test::firstLeds(5))});
+    const auto refused = s->solveMultiCamera(rig);
+    QVERIFY2(!refused, id);
+    QVERIFY2(QString::fromStdString(refused.error()).contains("multi-camera solver"), refused.error().c_str());
+  }
 }
 
 QTEST_GUILESS_MAIN(TestPoseSolvers)
