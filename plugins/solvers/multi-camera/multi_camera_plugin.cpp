@@ -1,5 +1,7 @@
 #include "multi_camera_plugin.hpp"
 
+#include "docksight/pose/homing.hpp"
+#include "docksight/pose/pose_observations.hpp"
 #include "plugin_metadata.hpp"
 
 namespace docksight::plugins::multi_camera {
@@ -29,6 +31,13 @@ core::Status MultiCameraPoseSolver::setParameters(const core::ParameterSet& para
 }
 
 core::Result<core::PoseSolution> MultiCameraPoseSolver::solve(const core::SolverInput& input) {
+  if (input.correspondences.size() < 3) {
+    // One camera with fewer than three LEDs: the direction to the homing LED, as every
+    // single-camera solver reports it.
+    auto observations = core::preparePoseObservations(input);
+    if (!observations) return observations.status();
+    return core::solveHoming(*input.camera, *input.uuv, observations.value(), {}, options_.solver_id);
+  }
   core::MultiCameraSolverInput rig;
   rig.uuv = input.uuv;
   rig.prior = input.prior;
