@@ -8,6 +8,7 @@
 // Exposure: by default the trial operator's (barge, static) or the tracker's controller (closed
 // loop, as on the camera); a fixed value, an operator's schedule, or the true pose's oracle
 // exposure only when asked.
+// docksight-cli simulate --rig rig.json --scenario NAME --out DIR ...: every camera of a rig into DIR/<name>/.
 // docksight-cli simulate --scenario checkerboard --pattern 9x6 --square-mm 40 --out DIR ...
 #include <cmath>
 #include <cstdio>
@@ -24,6 +25,7 @@
 #include "docksight/stop_signals.hpp"
 #include "simulate_image_effects.hpp"
 #include "simulate_checkerboard.hpp"
+#include "simulate_rig.hpp"
 
 namespace docksight::cli {
 
@@ -75,6 +77,11 @@ int runSimulateCommand(const QStringList& arguments) {
                     "file); camera.json and uuv.json stay the believed models, truth-camera.json and "
                     "truth-uuv.json are what was rendered.",
                     "name|file"});
+  parser.addOption({"rig",
+                    "rig.json: render every camera of the rig at the same instants (one true pose in the rig's "
+                    "common frame, each camera's own mount and noise) into DIR/<camera name>/, one sequence each, "
+                    "and copy the rig to DIR/rig.json.",
+                    "file"});
   parser.addOption({"world-seed", "Seed of the error budget's true world (default 1; independent of --seed).", "n", "1"});
   addImageEffectsOptions(parser);
   addCheckerboardOptions(parser);
@@ -150,6 +157,19 @@ int runSimulateCommand(const QStringList& arguments) {
   }
   if (parser.isSet("depth-m")) options.scenario_options.depth_m = depth_m;
   if (!parseImageEffectsOptions(parser, options.image_effects)) return 2;
+  if (parser.isSet("rig")) {
+    for (const char* excluded : {"camera", "error-budget"}) {
+      if (!parser.isSet(excluded)) continue;
+      std::fprintf(stderr, "simulate: --rig excludes --%s (the rig names each camera's model)\n", excluded);
+      return 2;
+    }
+    if (options.scenario == kCheckerboardScenario) {
+      std::fputs("simulate: --rig does not apply to the checkerboard scenario\n", stderr);
+      return 2;
+    }
+    return runRigSimulate(options, parser.value("rig").toStdString(), parser.value("uuv").toStdString(),
+                          exposure_mode.toStdString(), parser.value("controller-config").toStdString());
+  }
 
   // The models the default configuration names, unless the options name others.
   auto defaults = core::loadDefaultConfiguration();
@@ -175,18 +195,11 @@ int runSimulateCommand(const QStringList& arguments) {
     return 1;
   }
   if (options.scenario == kCheckerboardScenario) return runCheckerboardSimulate(parser, options, camera.value(), uuv.value());
-  const bool fixed = options.exposure_us || options.exposure_schedule;
-  const bool has_operator = core::scenarioHasOperator(options.scenario);
-  options.operator_exposure = !fixed && (exposure_mode == "operator" || (exposure_mode == "auto" && has_operator));
-  const bool closed_loop = !fixed && (exposure_mode == "controller" || (exposure_mode == "auto" && !has_operator));
-  if (closed_loop) {
-    auto controller = controllerExposure(parser.value("controller-config").toStdString(), camera_path, uuv_path);
-    if (!controller) {
-      std::fprintf(stderr, "simulate: %s\n", controller.error().c_str());
-      return 1;
-    }
-    options.exposure_feedback = std::move(controller->feedback);
-    options.initial_exposure_us = controller->initial_exposure_us;
+  if (core::Status exposure = chooseExposureSource(options, exposure_mode.toStdString(),
+                                             parser.value("controller-config").toStdString(), camera_path, uuv_path);
+      !exposure) {
+    std::fprintf(stderr, "simulate: %s\n", exposure.message().c_str());
+    return 1;
   }
   if (parser.isSet("error-budget")) {
     options.error_budget_source = parser.value("error-budget").toStdString();

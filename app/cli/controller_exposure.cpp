@@ -6,6 +6,7 @@
 #include "docksight/parameter_owners.hpp"
 #include "docksight/pipeline/pipeline.hpp"
 #include "docksight/plugin_registry.hpp"
+#include "docksight/simulator/scenario.hpp"
 
 namespace docksight::cli {
 
@@ -45,6 +46,21 @@ core::Result<ControllerExposure> controllerExposure(const std::string& config_pa
     return loop->pipeline->takeSourceCommands().exposure_us;
   };
   return controller;
+}
+
+core::Status chooseExposureSource(core::SimulationRunOptions& options, const std::string& mode,
+                                  const std::string& controller_config, const std::string& camera_path,
+                                  const std::string& uuv_path) {
+  const bool fixed = options.exposure_us || options.exposure_schedule;
+  const bool has_operator = core::scenarioHasOperator(options.scenario);
+  options.operator_exposure = !fixed && (mode == "operator" || (mode == "auto" && has_operator));
+  const bool closed_loop = !fixed && (mode == "controller" || (mode == "auto" && !has_operator));
+  if (!closed_loop) return core::Status::ok();
+  auto controller = controllerExposure(controller_config, camera_path, uuv_path);
+  if (!controller) return controller.status();
+  options.exposure_feedback = std::move(controller->feedback);
+  options.initial_exposure_us = controller->initial_exposure_us;
+  return core::Status::ok();
 }
 
 }  // namespace docksight::cli

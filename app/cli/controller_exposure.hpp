@@ -7,6 +7,7 @@
 #include <string>
 
 #include "docksight/simulator/exposure_schedule.hpp"
+#include "docksight/simulator/simulation_run.hpp"
 #include "docksight/status.hpp"
 
 namespace docksight::cli {
@@ -20,5 +21,12 @@ struct ControllerExposure final {
 // UUV files, the run's own.
 core::Result<ControllerExposure> controllerExposure(const std::string& config_path, const std::string& camera_path,
                                                     const std::string& uuv_path);
+
+// Sets how a run's exposure is chosen from simulate's --exposure mode (auto, operator,
+// controller, truth) unless a fixed exposure or schedule is already set: the trial operator's,
+// or the tracker's controller in closed loop built on these camera and UUV files.
+core::Status chooseExposureSource(core::SimulationRunOptions& options, const std::string& mode,
+                                  const std::string& controller_config, const std::string& camera_path,
+                                  const std::string& uuv_path);
 
 }  // namespace docksight::cli

@@ -80,3 +80,8 @@ add_dependencies(tst_pose_output docksight-cli docksight_output_udp docksight_de
 # simulate --scenario checkerboard and calibrate --checkerboard through docksight-cli.
 docksight_add_qtest(tst_cli_checkerboard SOURCES tst_cli_checkerboard.cpp TIMEOUT 300)
 add_dependencies(tst_cli_checkerboard docksight-cli)
+
+# docksight-cli simulate --rig: one sequence per rig camera, each processable alone.
+docksight_add_qtest(tst_cli_rig SOURCES tst_cli_rig.cpp TIMEOUT 300)
+add_dependencies(tst_cli_rig docksight-cli docksight_detector_threshold docksight_detector_gradient
+  docksight_identifier_geometry docksight_solver_watt_lsq docksight_source_sequence)

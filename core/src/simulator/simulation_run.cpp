@@ -8,6 +8,7 @@
 #include "docksight/io/json_file.hpp"
 #include "docksight/io/model_files.hpp"
 #include "docksight/io/sequence.hpp"
+#include "docksight/pose/camera_rig.hpp"
 #include "docksight/simulator/exposure_motion.hpp"
 #include "docksight/simulator/simulator.hpp"
 #include "docksight/simulator/true_world.hpp"
@@ -90,17 +91,19 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
     if (const auto next = options.exposure_feedback(seen))
       loop_exposure_us = clampedExposure_us(std::min(*next, frame_period_s * 1e6));
   };
+  // A rig camera sees every pose of the scenario's (common) frame through its mount.
+  const auto seen = [&](const Pose& common) { return options.camera_mount ? poseInCamera(*options.camera_mount, common) : common; };
   std::optional<Pose> previous_pose;
   for (std::size_t index = 0; index < total; ++index) {
     const auto sample = scenario.value()->sample(index);
     if (!sample) break;
     RenderRequest request;
-    request.pose = options.error_budget
-                       ? vibratedPose(sample->pose, *options.error_budget, options.world_seed, index)
-                       : sample->pose;
+    request.pose = seen(options.error_budget
+                            ? vibratedPose(sample->pose, *options.error_budget, options.world_seed, index)
+                            : sample->pose);
     request.conditions = sample->conditions;
     request.gain_db = options.gain_db;
-    request.seed = options.scenario_options.seed;
+    request.seed = options.noise_seed.value_or(options.scenario_options.seed);
     request.frame_index = index;
     request.timestamp_ns = sample->timestamp_ns;
     Result<Frame> frame = Status::error("no frame");
@@ -125,7 +128,7 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
         if (!operator_reference_pose || !samePose(*operator_reference_pose, reference->pose) ||
             reference->conditions.depth_m != request.conditions.depth_m) {
           RenderRequest nominal = request;
-          nominal.pose = reference->pose;
+          nominal.pose = seen(reference->pose);
           nominal.conditions = reference->conditions;
           operator_exposure_us = std::round(renderer->autoExposure_us(nominal));
           operator_reference_pose = reference->pose;
@@ -134,7 +137,7 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
       } else if (closed_loop) request.exposure_us = loop_exposure_us;
       else request.exposure_us = renderer->autoExposure_us(request);
       if (options.image_effects.motion_blur)
-        request.end_pose = exposureEndPose(*scenario.value(), index, request.exposure_us);
+        if (const auto end = exposureEndPose(*scenario.value(), index, request.exposure_us)) request.end_pose = seen(*end);
       frame = renderer->render(request);
     } catch (const std::exception& e) {
       frame = Status::error(std::string("cannot be rendered: ") + e.what());
@@ -144,7 +147,7 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
       // truth.csv states the reference pose (un-vibrated, with the survey's error) beside the
       // LED pixels where the blobs really were rendered.
       auto stated = std::make_shared<GroundTruth>(*frame.value().truth);
-      stated->pose = referenceTruthPose(sample->pose, *options.error_budget, options.world_seed);
+      stated->pose = seen(referenceTruthPose(sample->pose, *options.error_budget, options.world_seed));
       frame.value().truth = std::move(stated);
     }
     if (Status written = writer.value()->write(frame.value()); !written) return written;

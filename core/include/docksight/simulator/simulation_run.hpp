@@ -9,6 +9,7 @@
 #include <string>
 
 #include "docksight/camera_model.hpp"
+#include "docksight/pose.hpp"
 #include "docksight/simulator/exposure_schedule.hpp"
 #include "docksight/simulator/error_budget.hpp"
 #include "docksight/simulator/scenario.hpp"
@@ -54,6 +55,13 @@ struct SimulationRunOptions final {
   // motion blur each frame's exposure ends at the pose interpolated toward the next sample
   // (exposureEndPose).
   ImageEffects image_effects;
+  // A camera of a rig (simulate --rig): the camera's pose in the scenario's frame, which is
+  // then the rig's common frame. Every true pose is carried into this camera's axes before it
+  // is rendered and written to truth.csv. Unset: the scenario's frame is the camera's.
+  std::optional<Pose> camera_mount;
+  // The pixel noise stream (RenderRequest::seed); unset: scenario_options.seed. The cameras of
+  // a rig share the scenario's seed (the same motion) and differ in their noise.
+  std::optional<std::uint64_t> noise_seed;
 };
 
 // The files a run with an error budget writes beside the sequence.
