@@ -60,21 +60,34 @@ Status MultiCameraLsq::setObservations(std::span<const RigView> views) {
   if (n < 3) return Status::error("multi-camera: " + std::to_string(n) + " LED sightings, at least 3 are needed");
   const std::size_t group_count = n * (n - 1) * (n - 2) / 6;
   rows_.resize(10, static_cast<Eigen::Index>(3 * group_count));
+  // Every pair of equations' cross product, once: each group's 20 determinants and its
+  // adjugate are then dot products and look-ups (most of the build's time otherwise).
+  const std::size_t m = equations.size();
+  crosses_.resize(m * m);
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t b = a + 1; b < m; ++b) crosses_[a * m + b] = equations[a].w.cross(equations[b].w);
   Eigen::Index used = 0;
   std::array<const SightingEquation*, 6> e{};
+  std::array<std::size_t, 6> index{};  // into `equations`
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       for (std::size_t k = j + 1; k < n; ++k) {
         const std::array<std::size_t, 3> sightings{i, j, k};
-        for (int s = 0; s < 3; ++s) {
-          e[2 * s] = &equations[2 * sightings[s]];
-          e[2 * s + 1] = &equations[2 * sightings[s] + 1];
+        for (std::size_t s = 0; s < 3; ++s) {
+          index[2 * s] = 2 * sightings[s];
+          index[2 * s + 1] = 2 * sightings[s] + 1;
+          e[2 * s] = &equations[index[2 * s]];
+          e[2 * s + 1] = &equations[index[2 * s + 1]];
         }
+        // Equations a < b of this group: their cross product.
+        const auto cross = [&](int a, int b) -> const Eigen::Vector3d& {
+          return crosses_[index[static_cast<std::size_t>(a)] * m + index[static_cast<std::size_t>(b)]];
+        };
         std::array<double, 20> det{};
         double largest = 0.0;
         for (std::size_t c = 0; c < kSubsystems.size(); ++c) {
           const auto& sub = kSubsystems[c];
-          det[c] = e[sub[0]]->w.dot(e[sub[1]]->w.cross(e[sub[2]]->w));
+          det[c] = e[sub[0]]->w.dot(cross(sub[1], sub[2]));
           largest = std::max(largest, std::abs(det[c]));
         }
         if (!(largest > 0.0)) continue;  // no three of the six fix the position
@@ -82,14 +95,11 @@ Status MultiCameraLsq::setObservations(std::span<const RigView> views) {
         while (std::abs(det[chosen]) < largest * (1.0 - kTieTolerance)) ++chosen;
         const auto& sub = kSubsystems[chosen];
         const double d = det[chosen];
-        const Eigen::Vector3d& k0 = e[sub[0]]->w;
-        const Eigen::Vector3d& k1 = e[sub[1]]->w;
-        const Eigen::Vector3d& k2 = e[sub[2]]->w;
-        // adj(K) = det(K) K^-1 has the columns k1 x k2, k2 x k0, k0 x k1.
+        // adj(K) = det(K) K^-1 has the columns k1 x k2, k2 x k0, k0 x k1 (k the rows of K).
         Eigen::Matrix3d adjugate;
-        adjugate.col(0) = k1.cross(k2);
-        adjugate.col(1) = k2.cross(k0);
-        adjugate.col(2) = k0.cross(k1);
+        adjugate.col(0) = cross(sub[1], sub[2]);
+        adjugate.col(1) = -cross(sub[0], sub[2]);
+        adjugate.col(2) = cross(sub[0], sub[1]);
         Eigen::Matrix<double, 3, 9> bk;
         Eigen::Vector3d dk;
         for (int r = 0; r < 3; ++r) {

@@ -15,6 +15,7 @@
 // With one camera at the origin the largest |det K| is the report's largest |P21| or |Q21|
 // and, ties broken the same way, the rows are Annex A's: both solvers then agree.
 #include <span>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -51,6 +52,7 @@ class MultiCameraLsq final {
   int groups_ = 0;
   // The stacked rows [b d] (one column each), kept to avoid reallocating per frame.
   Eigen::Matrix<double, 10, Eigen::Dynamic> rows_;
+  std::vector<Eigen::Vector3d> crosses_;  // w_a x w_b of every equation pair a < b
 };
 
 }  // namespace docksight::core
