@@ -106,3 +106,7 @@ set_tests_properties(study_slurm PROPERTIES LABELS "slurm;study" SKIP_RETURN_COD
 docksight_add_qtest(tst_study_slurm_submit SOURCES tst_study_slurm_submit.cpp LABELS "slurm;study")
 target_compile_definitions(tst_study_slurm_submit PRIVATE DOCKSIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tst_study_slurm_submit docksight-cli)
+# docksight-cli simulate --rig: one sequence per rig camera, each processable alone.
+docksight_add_qtest(tst_cli_rig SOURCES tst_cli_rig.cpp TIMEOUT 300)
+add_dependencies(tst_cli_rig docksight-cli docksight_detector_threshold docksight_detector_gradient
+  docksight_identifier_geometry docksight_solver_watt_lsq docksight_source_sequence)
