@@ -29,6 +29,14 @@ std::string lastLine(const QByteArray& text) {
   return lines.isEmpty() ? std::string() : lines.back().trimmed().toStdString();
 }
 
+// A trial's approach length in seconds of simulated time, as far as its settings tell (0 when
+// they name no start range). Trials differ in length by the start range over the speed.
+double expectedApproachSeconds(const core::StudyTrial& trial) {
+  const double range_m = trial.settings.value("start_range_m").toDouble(0.0);
+  const double speed_mps = trial.settings.value("approach_speed_mps").toDouble(1.0);
+  return speed_mps > 0.0 ? range_m / speed_mps : 0.0;
+}
+
 }  // namespace
 
 int runStudyLocally(const core::StudyPlan& plan, const LocalRunRequest& request) {
@@ -38,6 +46,11 @@ int runStudyLocally(const core::StudyPlan& plan, const LocalRunRequest& request)
     if (core::trialDone(request.out_directory, trial)) ++done_before;
     else pending.push_back(&trial);
   }
+  // Longest first: the last trials to finish are then the short ones, so no core waits long
+  // at the end of the run for one long trial on the other.
+  std::stable_sort(pending.begin(), pending.end(), [](const core::StudyTrial* a, const core::StudyTrial* b) {
+    return expectedApproachSeconds(*a) > expectedApproachSeconds(*b);
+  });
   StudyProgress progress(plan.trials.size(), done_before);
   std::fprintf(stderr, "study: %s: %zu trials, %zu to run with %d worker processes\n", plan.name.c_str(),
                plan.trials.size(), pending.size(), request.workers);
