@@ -148,17 +148,8 @@ WattLsqResult MultiCameraLsq::solve(const Eigen::Vector3d& start) const {
     return result;
   }
   const EulerMinimum minimum = minimiseEulerCost(cost_, start, options_, "multi-camera: ");
-  result.converged = minimum.converged;
-  result.message = minimum.message;
-  result.iterations = minimum.iterations;
-  result.restricted_step_used = minimum.restricted_step_used;
-  if (!minimum.iterate.allFinite()) return result;
-  result.cost = minimum.cost;
-  result.hessian_condition = minimum.hessian_condition;
-  result.pose.roll_rad = minimum.chi[0];
-  result.pose.pitch_rad = minimum.chi[1];
-  result.pose.yaw_rad = minimum.chi[2];
-  result.pose.position_m = position(minimum.iterate);
+  result = resultWithoutPosition(minimum);
+  if (minimum.iterate.allFinite()) result.pose.position_m = position(minimum.iterate);
   return result;
 }
 

@@ -113,6 +113,13 @@ WattLsqResult WattLsqSolver::solve(const Eigen::Vector3d& start) const {
     return result;
   }
   const EulerMinimum minimum = minimiseEulerCost(cost_, start, options_, "watt-lsq: ");
+  result = resultWithoutPosition(minimum);
+  if (minimum.iterate.allFinite()) result.pose.position_m = position(minimum.iterate);
+  return result;
+}
+
+WattLsqResult resultWithoutPosition(const EulerMinimum& minimum) {
+  WattLsqResult result;
   result.converged = minimum.converged;
   result.message = minimum.message;
   result.iterations = minimum.iterations;
@@ -123,7 +130,6 @@ WattLsqResult WattLsqSolver::solve(const Eigen::Vector3d& start) const {
   result.pose.roll_rad = minimum.chi[0];
   result.pose.pitch_rad = minimum.chi[1];
   result.pose.yaw_rad = minimum.chi[2];
-  result.pose.position_m = position(minimum.iterate);
   return result;
 }
 

@@ -31,6 +31,11 @@ struct WattLsqResult final {
   double hessian_condition = 0.0;       // smallest / largest eigenvalue of H at the solution
 };
 
+// Everything of a result but the position, which each solver maps from the minimum's last
+// iterate in its own way (one camera, or a rig's common frame); the angles and the cost only
+// when that iterate is finite.
+WattLsqResult resultWithoutPosition(const EulerMinimum& minimum);
+
 class WattLsqSolver final {
  public:
   explicit WattLsqSolver(WattLsqOptions options = {}) : options_(options) {}
