@@ -393,8 +393,8 @@ void Pipeline::runStages(const FramePtr& frame, FrameResult& result) {
   identification.sequence = !single_frame;
   result.identities = identification_->identify(std::move(identification), log);
   result.measurement = solving_->solve(result.detections, result.identities, priorPose(), log);
-  if (!single_frame) rejectThreeLedJump(frame->timestamp_s(), result);
   if (!single_frame) {
+    rejectThreeLedJump(frame->timestamp_s(), result);
     result.estimate = filtering_->filter(frame->timestamp_ns, result.measurement, log);
     if (result.measurement && result.measurement->valid && !result.measurement->homing_only) {
       last_pose_ = result.measurement->pose;
