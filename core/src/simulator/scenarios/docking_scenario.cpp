@@ -1,6 +1,5 @@
 #include "docking_scenario.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -40,13 +39,12 @@ std::optional<ScenarioSample> DockingScenario::sample(std::size_t frame_index) c
   ScenarioSample sample;
   sample.timestamp_ns = timestampOf_ns(frame_index, options_.frame_rate_hz);
   const double t = static_cast<double>(sample.timestamp_ns) * 1e-9;
-  const double progress = frames_ > 1 ? static_cast<double>(frame_index) / static_cast<double>(frames_ - 1) : 0.0;
-  const double range = start_range_m_ + (end_range_m_ - start_range_m_) * progress;
+  const double range = approachRange_m(frame_index, frames_, start_range_m_, end_range_m_);
   const double two_pi = 2.0 * std::numbers::pi;
-  const double sway = std::min(kDockingSwayMax_m, kDockingSwayPerRange * range) *
-                      std::sin(two_pi * t / kDockingSwayPeriod_s + phase_sway_);
-  const double heave = std::min(kDockingHeaveMax_m, kDockingHeavePerRange * range) *
-                       std::sin(two_pi * t / kDockingHeavePeriod_s + phase_heave_);
+  const double sway =
+      rangeScaledOscillation_m(range, kDockingSwayPerRange, kDockingSwayMax_m, t, kDockingSwayPeriod_s, phase_sway_);
+  const double heave =
+      rangeScaledOscillation_m(range, kDockingHeavePerRange, kDockingHeaveMax_m, t, kDockingHeavePeriod_s, phase_heave_);
   sample.pose.position_m = Eigen::Vector3d(range, sway, heave);
   // Nose-on is yaw 180 deg with the UUV on the optical axis; it turns with its bearing.
   const double bearing = std::atan2(sway, range);

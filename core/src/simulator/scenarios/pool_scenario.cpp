@@ -1,6 +1,5 @@
 #include "pool_scenario.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -43,12 +42,11 @@ std::optional<ScenarioSample> PoolScenario::sample(std::size_t frame_index) cons
   ScenarioSample sample;
   sample.timestamp_ns = timestampOf_ns(frame_index, options_.frame_rate_hz);
   const double t = static_cast<double>(sample.timestamp_ns) * 1e-9;
-  const double progress = frames_ > 1 ? static_cast<double>(frame_index) / static_cast<double>(frames_ - 1) : 0.0;
-  const double range = start_range_m_ + (end_range_m_ - start_range_m_) * progress;
+  const double range = approachRange_m(frame_index, frames_, start_range_m_, end_range_m_);
   const double two_pi = 2.0 * std::numbers::pi;
-  const double sway = std::min(kPoolSwayMax_m, kPoolSwayPerRange * range) * std::sin(two_pi * t / kPoolSwayPeriod_s + phase_sway_);
+  const double sway = rangeScaledOscillation_m(range, kPoolSwayPerRange, kPoolSwayMax_m, t, kPoolSwayPeriod_s, phase_sway_);
   const double heave =
-      std::min(kPoolHeaveMax_m, kPoolHeavePerRange * range) * std::sin(two_pi * t / kPoolHeavePeriod_s + phase_heave_);
+      rangeScaledOscillation_m(range, kPoolHeavePerRange, kPoolHeaveMax_m, t, kPoolHeavePeriod_s, phase_heave_);
   sample.pose.position_m = Eigen::Vector3d(range, sway, heave);
   // Nose-on is the dock's mouth facing the camera; the vehicle's yaw, pitch and roll wobble
   // turn the dock in its view.

@@ -1,6 +1,8 @@
 #include "scenario_defaults.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "../random.hpp"
 #include "../water_model.hpp"
@@ -81,6 +83,16 @@ std::optional<std::string> commonOptionsProblem(const ScenarioOptions& options) 
 
 std::int64_t timestampOf_ns(std::size_t frame_index, double frame_rate_hz) {
   return static_cast<std::int64_t>(std::llround(static_cast<double>(frame_index) * 1e9 / frame_rate_hz));
+}
+
+double approachRange_m(std::size_t frame_index, std::size_t frames, double start_range_m, double end_range_m) {
+  const double progress = frames > 1 ? static_cast<double>(frame_index) / static_cast<double>(frames - 1) : 0.0;
+  return start_range_m + (end_range_m - start_range_m) * progress;
+}
+
+double rangeScaledOscillation_m(double range_m, double per_range, double limit_m, double time_s, double period_s,
+                                double phase_rad) {
+  return std::min(limit_m, per_range * range_m) * std::sin(2.0 * std::numbers::pi * time_s / period_s + phase_rad);
 }
 
 }  // namespace docksight::core::simulator

@@ -35,5 +35,11 @@ std::vector<Distractor> driftingFish(int count, std::uint64_t seed, const SceneC
 // Checks the options every scenario shares.
 std::optional<std::string> commonOptionsProblem(const ScenarioOptions& options);
 std::int64_t timestampOf_ns(std::size_t frame_index, double frame_rate_hz);
+// The range of a straight approach from start to end over `frames` frames, at `frame_index`.
+double approachRange_m(std::size_t frame_index, std::size_t frames, double start_range_m, double end_range_m);
+// A sinusoidal sway (or heave) that grows with range up to a limit: min(limit, per_range x
+// range) x sin(2 pi t / period + phase), the motion of a vehicle holding station less well far out.
+double rangeScaledOscillation_m(double range_m, double per_range, double limit_m, double time_s, double period_s,
+                                double phase_rad);
 
 }  // namespace docksight::core::simulator
