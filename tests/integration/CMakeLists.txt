@@ -10,6 +10,11 @@ docksight_add_qtest(tst_calibrate SOURCES tst_calibrate.cpp LABELS calibration)
 add_dependencies(tst_calibrate docksight-cli docksight_detector_threshold docksight_detector_gradient
   docksight_identifier_geometry docksight_solver_watt_lsq docksight_source_sequence)
 
+# The pool scene's detection goal (issue 16), 8- and 16-bit colour, through simulate and eval.
+docksight_add_qtest(tst_pool_detection SOURCES tst_pool_detection.cpp LABELS detection)
+add_dependencies(tst_pool_detection docksight-cli docksight_detector_threshold docksight_detector_gradient
+  docksight_identifier_geometry docksight_solver_watt_lsq docksight_source_sequence)
+
 # Damaged inputs, outputs that are inputs, a full disk, signals: clear errors, no data lost.
 docksight_add_qtest(tst_bad_input SOURCES tst_bad_input.cpp)
 add_dependencies(tst_bad_input docksight-cli docksight_detector_threshold docksight_detector_gradient
