@@ -36,6 +36,13 @@ struct PoseSolution final {
   double final_cost = 0.0;          // the solver's own objective at the solution (S for watt-lsq)
   double reprojection_rms_px = 0.0;
   bool ambiguous = false;           // two or more candidates fit about equally well
+  // How far off, in variance, the pixel-noise guess that `covariance` was propagated from is,
+  // judged by the residuals of recent poses (the tracking flow learns it, pixel_noise_scale.hpp):
+  // the frame-to-frame scatter of the centroids. `covariance` itself keeps the guess: errors
+  // that move the whole pattern alike (a bias that looks like a pose change) leave no residual,
+  // so the learned factor alone would overstate the accuracy. A filter, whose measurement
+  // noise is the frame-to-frame part, may scale by it. 1 when nothing was learned.
+  double pixel_noise_factor = 1.0;
   // Homing (one or two LEDs): only the direction to the nose LED is known.
   bool homing_only = false;
   double bearing_rad = 0.0;

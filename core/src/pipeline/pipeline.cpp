@@ -31,6 +31,7 @@ Pipeline::Pipeline(PipelineComponents components)
       identification_(
           std::make_unique<IdentificationStage>(components_.identifier, components_.uuv, components_.camera)),
       solving_(std::make_unique<SolverStage>(components_.solver, components_.camera, components_.uuv)),
+      noise_scale_(std::make_unique<PixelNoiseScale>()),
       filtering_(std::make_unique<FilterStage>(components_.filter)),
       outputs_(std::make_unique<OutputStage>(components_.outputs)),
       owners_(std::make_unique<ParameterOwnerTable>()),
@@ -272,6 +273,7 @@ void Pipeline::reset() {
   filtering_->reset();
   last_pose_.reset();
   search_pose_.reset();
+  noise_scale_->reset();
   next_regions_.clear();
   last_state_ = TrackerState::Initializing;
 }
@@ -392,7 +394,9 @@ void Pipeline::runStages(const FramePtr& frame, FrameResult& result) {
   identification.prior_pose = priorPose();
   identification.sequence = !single_frame;
   result.identities = identification_->identify(std::move(identification), log);
-  result.measurement = solving_->solve(result.detections, result.identities, priorPose(), log);
+  noise_scale_->configure(settings_.noise_scale_window_frames, settings_.noise_scale_min_dof);
+  result.measurement = solving_->solve(result.detections, result.identities, priorPose(), log,
+                                       single_frame ? nullptr : noise_scale_.get());
   if (!single_frame) {
     rejectThreeLedJump(frame->timestamp_s(), result);
     result.estimate = filtering_->filter(frame->timestamp_ns, result.measurement, log);

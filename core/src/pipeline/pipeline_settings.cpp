@@ -31,6 +31,14 @@ const ParameterBinder<PipelineSettings>& pipelineParameterBinder() {
                     "(one just behind the silhouette shows a glow, not its centre)"),
       Declare::real("search_image_margin_px", &PipelineSettings::search_image_margin_px, 4.0, 0.0, 1000.0, "px",
                     "active search: only LEDs predicted at least this far inside the image are searched for"),
+      Declare::integer("noise_scale_window_frames", &PipelineSettings::noise_scale_window_frames, 50, 0, 10000,
+                       "frames",
+                       "tracking mode: each pose carries the pixel noise learned from the residuals of the poses "
+                       "of four or more LEDs in this many recent frames, as a variance factor on the blob-size "
+                       "guess, for a filter's measurement noise (0: off, factor 1)"),
+      Declare::integer("noise_scale_min_dof", &PipelineSettings::noise_scale_min_dof, 20, 1, 100000, "",
+                       "the residual degrees of freedom (2n - 6 per pose of n LEDs) pooled before the learned "
+                       "pixel noise replaces the guess"),
   });
   return binder;
 }

@@ -27,7 +27,8 @@ std::vector<Correspondence> correspondencesFor(const std::vector<Detection>& det
 
 std::optional<PoseSolution> SolverStage::solve(const std::vector<Detection>& detections,
                                                const std::vector<LedIdentity>& identities,
-                                               const std::optional<Pose>& prior, StageLog& log) {
+                                               const std::optional<Pose>& prior, StageLog& log,
+                                               PixelNoiseScale* noise_scale) {
   if (!solver_ || identities.empty()) return std::nullopt;
   auto timer = log.time("solve");
   SolverInput input;
@@ -41,6 +42,16 @@ std::optional<PoseSolution> SolverStage::solve(const std::vector<Detection>& det
     return std::nullopt;
   }
   PoseSolution solution = std::move(solved).value();
+  if (noise_scale && solution.valid && !solution.homing_only && solution.covariance) {
+    // Only a pose with spare equations says how good its centroids were; an ambiguous one may
+    // be the wrong root, whose residuals say nothing about the noise.
+    const std::size_t n = input.correspondences.size();
+    if (n >= 4 && !solution.ambiguous) {
+      if (const auto squares = normalisedResidualSquares(camera_, uuv_, input.correspondences, solution.pose))
+        noise_scale->add(*squares, 2 * n - 6);
+    }
+    solution.pixel_noise_factor = noise_scale->varianceFactor();
+  }
   // A calibration that states its own uncertainty widens every pose's covariance by what that
   // uncertainty moves the pose (the solver saw only the pixel noise).
   if (solution.valid && !solution.homing_only && solution.covariance && hasModelUncertainty(camera_, uuv_)) {

@@ -7,6 +7,7 @@
 #include "docksight/frame_result.hpp"
 #include "docksight/pipeline/pipeline.hpp"
 #include "docksight/uuv_model.hpp"
+#include "docksight/pipeline/pixel_noise_scale.hpp"
 #include "stage_log.hpp"
 
 namespace docksight::core {
@@ -17,9 +18,12 @@ class SolverStage final {
       : solver_(solver), camera_(camera), uuv_(uuv) {}
 
   // Empty without a solver or without an identified LED. `prior` is the warm start; none: a
-  // cold start. Timed as "solve".
+  // cold start. Timed as "solve". With `noise_scale` the pose's residuals join the pooled pixel
+  // noise estimate, whose factor the solution carries (the tracking flow); without, the factor
+  // is 1 (single frames, trial fits).
   std::optional<PoseSolution> solve(const std::vector<Detection>& detections, const std::vector<LedIdentity>& identities,
-                                    const std::optional<Pose>& prior, StageLog& log);
+                                    const std::optional<Pose>& prior, StageLog& log,
+                                    PixelNoiseScale* noise_scale = nullptr);
 
  private:
   PluginSlot<PoseSolver>& solver_;

@@ -30,6 +30,7 @@ const core::ParameterBinder<KalmanSettings>& kalmanParameterBinder() {
        {"angular_acceleration_noise_dps2", &S::angular_acceleration_noise_dps2},
        {"use_solver_covariance", &S::use_solver_covariance},
        {"covariance_scale", &S::covariance_scale},
+       {"use_learned_pixel_noise", &S::use_learned_pixel_noise},
        {"position_sigma_m", &S::position_sigma_m},
        {"angle_sigma_deg", &S::angle_sigma_deg},
        {"gate_probability", &S::gate_probability},
@@ -58,6 +59,7 @@ core::Status KalmanPoseFilter::setParameters(const core::ParameterSet& parameter
   gate_nis_ = *gate;
   noise_options_.use_solver_covariance = settings_.use_solver_covariance;
   noise_options_.covariance_scale = settings_.covariance_scale;
+  noise_options_.use_learned_pixel_noise = settings_.use_learned_pixel_noise;
   noise_options_.position_sigma_m = settings_.position_sigma_m;
   noise_options_.angle_sigma_rad = core::degToRad(settings_.angle_sigma_deg);
   adapter_ = ProcessNoiseAdapter(settings_.adaptive_memory_frames, settings_.adaptive_max_scale);

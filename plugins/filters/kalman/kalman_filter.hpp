@@ -22,6 +22,7 @@ struct KalmanSettings final {
   double angular_acceleration_noise_dps2{};
   bool use_solver_covariance{};
   double covariance_scale{};
+  bool use_learned_pixel_noise{};
   double position_sigma_m{};
   double angle_sigma_deg{};
   double gate_probability{};

@@ -1,5 +1,7 @@
 #include "measurement_model.hpp"
 
+#include <cmath>
+
 #include <Eigen/Cholesky>
 
 #include "euler_covariance.hpp"
@@ -20,7 +22,10 @@ core::Matrix6d fallbackCovariance(const MeasurementNoiseOptions& options) {
 // (a solver may report a singular one for a barely observable pose).
 std::optional<core::Matrix6d> solverCovariance(const core::PoseSolution& solution, const MeasurementNoiseOptions& options) {
   if (!options.use_solver_covariance || !solution.covariance || !solution.covariance->allFinite()) return std::nullopt;
-  core::Matrix6d converted = options.covariance_scale * eulerToRotationErrorCovariance(*solution.covariance, solution.pose);
+  const double learned = options.use_learned_pixel_noise ? solution.pixel_noise_factor : 1.0;
+  if (!(learned > 0.0) || !std::isfinite(learned)) return std::nullopt;
+  core::Matrix6d converted =
+      options.covariance_scale * learned * eulerToRotationErrorCovariance(*solution.covariance, solution.pose);
   converted = 0.5 * (converted + converted.transpose());
   if (Eigen::LLT<core::Matrix6d>(converted).info() != Eigen::Success) return std::nullopt;
   return converted;

@@ -14,6 +14,7 @@ namespace docksight::plugins::kalman {
 struct MeasurementNoiseOptions final {
   bool use_solver_covariance = true;
   double covariance_scale = 1.0;   // multiplies the solver's covariance
+  bool use_learned_pixel_noise = true;  // and so does the solution's pixel_noise_factor
   double position_sigma_m = 0.0;   // fallback, per axis
   double angle_sigma_rad = 0.0;    // fallback, per rotation axis
 };

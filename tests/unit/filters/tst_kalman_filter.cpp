@@ -119,6 +119,8 @@ class TestKalmanFilter final : public QObject {
   void coastEndsAfterMaxCoast();
   void innovationsAreChiSquare_data();
   void innovationsAreChiSquare();
+  void learnedPixelNoiseScalesTheMeasurement_data();
+  void learnedPixelNoiseScalesTheMeasurement();
   void adaptiveNoiseRisesInAManoeuvre();
   void resetClearsEverything();
   void timeRunningBackStartsOver();
@@ -446,6 +448,48 @@ void TestKalmanFilter::innovationsAreChiSquare() {
   // About 5 % beyond the 95 % point (binomial sd 0.7 % for 1000 draws).
   const double share = static_cast<double>(above_95) / n;
   QVERIFY2(share > 0.025 && share < 0.075, qPrintable(QString("%1 of the NIS above 12.59").arg(share)));
+}
+
+void TestKalmanFilter::learnedPixelNoiseScalesTheMeasurement_data() {
+  QTest::addColumn<bool>("use_learned");
+  QTest::newRow("learned pixel noise used") << true;
+  QTest::newRow("learned pixel noise ignored") << false;
+}
+
+void TestKalmanFilter::learnedPixelNoiseScalesTheMeasurement() {
+  QFETCH(bool, use_learned);
+  // Poses whose covariance is 100 times their real noise (a pessimistic blob-size guess) and
+  // which carry the pixel noise the pipeline learned, 0.01: used, the innovations are
+  // chi-square(6) again; ignored, they are about a hundred times too small.
+  core::ParameterSet parameters;
+  parameters.set("gate_probability", 0.999999);
+  parameters.set("use_learned_pixel_noise", use_learned);
+  auto filter = makeFilter(parameters);
+  QVERIFY(filter);
+  const auto& s = filter->settings();
+  ModelTruth truth(s.acceleration_noise_mps2, s.angular_acceleration_noise_dps2, 21);
+  test::NoisyMeasurer measurer({0.05, 1.0, 0.0}, 121);
+  constexpr int kSettle = 50, kFrames = 650;
+  double nis_sum = 0.0;
+  int n = 0;
+  for (int frame = 0; frame < kFrames; ++frame) {
+    if (frame > 0) truth.step(0.1);
+    core::PoseSolution solution = measurer.measure(truth.pose());
+    *solution.covariance *= 100.0;
+    solution.pixel_noise_factor = 0.01;
+    const core::PoseEstimate estimate = filter->update(test::frameTime_ns(frame), solution);
+    if (frame < kSettle) continue;
+    QVERIFY(std::isfinite(estimate.innovation_nis));
+    nis_sum += estimate.innovation_nis;
+    ++n;
+  }
+  const double mean = nis_sum / n;
+  const double low = *plugins::kalman::chiSquareQuantile(0.025, 6 * n) / n;
+  const double high = *plugins::kalman::chiSquareQuantile(0.975, 6 * n) / n;
+  if (use_learned)
+    QVERIFY2(mean > low && mean < high, qPrintable(QString("mean NIS %1, 95 % bounds [%2, %3]").arg(mean).arg(low).arg(high)));
+  else
+    QVERIFY2(mean < 0.1 * low, qPrintable(QString("mean NIS %1 with the guess alone").arg(mean)));
 }
 
 void TestKalmanFilter::adaptiveNoiseRisesInAManoeuvre() {

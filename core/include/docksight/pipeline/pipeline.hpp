@@ -38,6 +38,7 @@ class Tracker;
 class DetectionStage;
 class IdentificationStage;
 class SolverStage;
+class PixelNoiseScale;
 class FilterStage;
 class OutputStage;
 class ParameterOwnerTable;
@@ -174,6 +175,7 @@ class Pipeline final {
   std::unique_ptr<Tracker> tracker_;
   std::unique_ptr<IdentificationStage> identification_;
   std::unique_ptr<SolverStage> solving_;
+  std::unique_ptr<PixelNoiseScale> noise_scale_;  // the tracking flow's learned pixel noise
   std::unique_ptr<FilterStage> filtering_;
   std::unique_ptr<OutputStage> outputs_;
   std::unique_ptr<ParameterOwnerTable> owners_;

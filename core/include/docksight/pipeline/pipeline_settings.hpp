@@ -26,6 +26,10 @@ struct PipelineSettings final {
   std::size_t search_min_leds{};
   double search_hull_margin_m{};
   double search_image_margin_px{};
+  // The pixel noise learned from the poses' residuals (pixel_noise_scale.hpp): the frames pooled
+  // (0: off, the factor stays 1) and the degrees of freedom needed before it is used.
+  std::size_t noise_scale_window_frames{};
+  std::size_t noise_scale_min_dof{};
 };
 
 const ParameterBinder<PipelineSettings>& pipelineParameterBinder();
