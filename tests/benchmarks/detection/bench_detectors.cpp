@@ -4,10 +4,13 @@
 // never asserted.
 #include <benchmark/benchmark.h>
 
+#include <stdexcept>
+
 #include <opencv2/core.hpp>
 
 #include "benchmark_scene.hpp"
 #include "colour_scene.hpp"
+#include "docksight/config.hpp"
 #include "docksight/detection/scene_scale.hpp"
 #include "docksight/detection/fusion.hpp"
 #include "gradient_detector.hpp"
@@ -88,10 +91,31 @@ const ColourBench& colourBench(int width) {
   return benches.emplace(width, std::move(bench)).first->second;
 }
 
+// The values the shipped configuration (resources/config/default.json) gives a detector:
+// channel `auto` (here the blue contrast) and the line and peak rules on, as the command line
+// and the console run them. The schema's defaults would read the frame as luminance.
+template <typename Detector>
+void applyShippedParameters(Detector& detector, const std::string& owner, const ParameterSchema& schema) {
+  const auto configuration = loadDefaultConfiguration();
+  if (!configuration) throw std::runtime_error(configuration.error());
+  const auto values = ownerValues(configuration.value(), owner, schema);
+  if (!values) throw std::runtime_error(values.error());
+  const Status applied = detector.setParameters(values.value());
+  if (!applied.isOk()) throw std::runtime_error(applied.message());
+}
+
+void applyShippedParameters(ThresholdDetector& detector) {
+  applyShippedParameters(detector, "threshold", docksight::plugins::threshold::thresholdParameterBinder().schema());
+}
+void applyShippedParameters(GradientDetector& detector) {
+  applyShippedParameters(detector, "gradient", docksight::plugins::gradient::gradientParameterBinder().schema());
+}
+
 template <typename Detector>
 void runColourAlone(benchmark::State& state, const ColourBench& bench) {
   cv::setNumThreads(1);
   Detector detector;
+  applyShippedParameters(detector);
   DetectorInput input;
   input.frame = &bench.frame;
   input.camera = &bench.camera;
@@ -169,12 +193,15 @@ void BM_Gradient_BlueBgr(benchmark::State& state) {
   runColourAlone<GradientDetector>(state, colourBench(static_cast<int>(state.range(0))));
 }
 
-// Both detectors in the blue-contrast channel plus fusion: the pool camera's path.
+// Both detectors in the blue-contrast channel plus fusion (shipped parameters, defaults for
+// fusion as elsewhere here): the pool camera's path.
 void BM_BothPlusFusion_BlueBgr(benchmark::State& state) {
   setSingleCore();
   const ColourBench& bench = colourBench(static_cast<int>(state.range(0)));
   ThresholdDetector threshold;
   GradientDetector gradient;
+  applyShippedParameters(threshold);
+  applyShippedParameters(gradient);
   DetectorInput input;
   input.frame = &bench.frame;
   input.camera = &bench.camera;
