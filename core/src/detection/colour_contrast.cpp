@@ -4,7 +4,8 @@
 #include <cmath>
 
 #include <opencv2/core.hpp>
-#include <opencv2/core/hal/intrin.hpp>
+
+#include "contrast_rows.hpp"
 
 namespace docksight::core {
 
@@ -14,48 +15,37 @@ namespace {
 // point sits just below it.
 int clipLevel(double full_scale) { return static_cast<int>(std::floor(full_scale * (1.0 - 2.0 / 255.0))); }
 
-template <typename Pixel>
-struct Lanes;
-template <>
-struct Lanes<std::uint8_t> {
-  using Vector = cv::v_uint8x16;
-  static Vector all(int v) { return cv::v_setall_u8(static_cast<std::uint8_t>(v)); }
-};
-template <>
-struct Lanes<std::uint16_t> {
-  using Vector = cv::v_uint16x8;
-  static Vector all(int v) { return cv::v_setall_u16(static_cast<std::uint16_t>(v)); }
-};
+// How many pixels of the run [begin, end) of the next or previous row touch column c (8-connected):
+// those in [c - 1, c + 1].
+inline int touching(int c, int begin, int end) { return std::max(0, std::min(c + 1, end - 1) - std::max(c - 1, begin) + 1); }
 
 }  // namespace
 
 template <typename Pixel>
 void ColourContrast::contrastPass(const cv::Mat& bgr, int colour_index, int clip_level, cv::Mat& out) {
-  using V = typename Lanes<Pixel>::Vector;
-  constexpr int kLanes = V::nlanes;
   const int width = bgr.cols;
-  const V clip = Lanes<Pixel>::all(clip_level - 1);
+  clipped_row_.resize(static_cast<std::size_t>(width));
+  runs_.reset(bgr.rows);
   for (int y = 0; y < bgr.rows; ++y) {
-    const Pixel* src = bgr.ptr<Pixel>(y);
-    Pixel* dst = out.ptr<Pixel>(y);
-    int x = 0;
-    for (; x + kLanes <= width; x += kLanes) {
-      V b, g, r;
-      cv::v_load_deinterleave(src + 3 * x, b, g, r);
-      const V led = colour_index == 0 ? b : colour_index == 1 ? g : r;
-      const V others = colour_index == 0 ? cv::v_max(g, r) : colour_index == 1 ? cv::v_max(b, r) : cv::v_max(b, g);
-      cv::v_store(dst + x, led - others);  // saturating: negative contrast is 0
-      if (cv::v_check_any(led > clip)) {
-        for (int k = x; k < x + kLanes; ++k) {
-          if (src[3 * k + colour_index] >= clip_level) clipped_.push_back(y * width + k);
-        }
-      }
+    if (detail::contrastRow(bgr.ptr<Pixel>(y), width, colour_index, clip_level, out.ptr<Pixel>(y),
+                            clipped_row_.data())) {
+      runs_.addRow(y, clipped_row_.data(), width);
     }
-    for (; x < width; ++x) {
-      const int led = src[3 * x + colour_index];
-      const int others = std::max(src[3 * x + (colour_index + 1) % 3], src[3 * x + (colour_index + 2) % 3]);
-      dst[x] = static_cast<Pixel>(std::max(0, led - others));
-      if (led >= clip_level) clipped_.push_back(y * width + x);
+  }
+}
+
+// Regions are numbered by their first pixel in raster order, i.e. by their first run.
+void ColourContrast::labelRegions() {
+  runs_.join();
+  const std::size_t count = runs_.runs().size();
+  region_of_run_.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const int root = runs_.root(static_cast<int>(i));
+    if (root == static_cast<int>(i)) {
+      region_of_run_[i] = static_cast<int>(regions_.size());
+      regions_.emplace_back();
+    } else {
+      region_of_run_[i] = region_of_run_[static_cast<std::size_t>(root)];
     }
   }
 }
@@ -63,70 +53,95 @@ void ColourContrast::contrastPass(const cv::Mat& bgr, int colour_index, int clip
 template <typename Pixel>
 void ColourContrast::fillClippedRegions(cv::Mat& out, int full_scale, double min_ring_contrast) {
   const int width = out.cols, height = out.rows;
-  const std::size_t pixel_count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-  if (state_.size() != pixel_count) state_.assign(pixel_count, 0);
-  for (int index : clipped_) state_[static_cast<std::size_t>(index)] = 1;
-  const auto at = [&](int index) -> Pixel& {
-    return out.ptr<Pixel>(index / width)[index % width];
-  };
-  for (int seed : clipped_) {
-    if (state_[static_cast<std::size_t>(seed)] != 1) continue;
-    component_.clear();
-    stack_.assign(1, seed);
-    state_[static_cast<std::size_t>(seed)] = 2;
-    double ring_sum = 0.0;
-    int ring_count = 0;
-    while (!stack_.empty()) {
-      const int index = stack_.back();
-      stack_.pop_back();
-      component_.push_back(index);
-      const int x = index % width, y = index / width;
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int ny = y + dy;
-        if (ny < 0 || ny >= height) continue;
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int nx = x + dx;
-          if ((dx == 0 && dy == 0) || nx < 0 || nx >= width) continue;
-          const int neighbour = ny * width + nx;
-          std::uint8_t& s = state_[static_cast<std::size_t>(neighbour)];
-          if (s == 1) {
-            s = 2;
-            stack_.push_back(neighbour);
-          } else if (s == 0) {
-            ring_sum += static_cast<double>(at(neighbour));
-            ++ring_count;
-          }
-        }
+  labelRegions();
+  const std::vector<PixelRuns::Run>& runs = runs_.runs();
+  ring_sums_.assign(regions_.size(), 0);
+  ring_counts_.assign(regions_.size(), 0);
+  // The ring of a region is every unclipped 8-neighbour of its pixels, counted once per clipped
+  // pixel it borders. Unclipped pixels keep their contrast, so the order does not matter; the
+  // sums are integers, exact as the mean is taken.
+  for (int y = 0; y < height; ++y) {
+    const int first = runs_.firstOfRow(y);
+    const int last = runs_.firstOfRow(y + 1);
+    if (first == last) continue;
+    const Pixel* here = out.ptr<Pixel>(y);
+    // Cursors into the runs of the rows above and below.
+    int above = y > 0 ? runs_.firstOfRow(y - 1) : 0;
+    const int above_last = y > 0 ? first : 0;
+    int below = y + 1 < height ? last : 0;
+    const int below_last = y + 1 < height ? runs_.firstOfRow(y + 2) : 0;
+    for (int r = first; r < last; ++r) {
+      const PixelRuns::Run& run = runs[static_cast<std::size_t>(r)];
+      const std::size_t region = static_cast<std::size_t>(region_of_run_[static_cast<std::size_t>(r)]);
+      long long sum = 0, count = 0;
+      // In its own row a run's neighbours are the pixels just beyond its ends (unclipped: runs
+      // are maximal).
+      if (run.begin > 0) {
+        sum += here[run.begin - 1];
+        ++count;
       }
+      if (run.end < width) {
+        sum += here[run.end];
+        ++count;
+      }
+      const auto adjacent = [&](int ny, int& cursor, int cursor_last) {
+        const Pixel* row = out.ptr<Pixel>(ny);
+        const int lo = std::max(0, run.begin - 1), hi = std::min(width, run.end + 1);
+        while (cursor < cursor_last && runs[static_cast<std::size_t>(cursor)].end <= lo) ++cursor;
+        int k = cursor;
+        for (int c = lo; c < hi;) {
+          if (k < cursor_last && runs[static_cast<std::size_t>(k)].end <= c) {
+            ++k;
+            continue;
+          }
+          // Unclipped up to the next clipped run of that row (or the span's end).
+          const int gap_end = k < cursor_last ? std::min(hi, runs[static_cast<std::size_t>(k)].begin) : hi;
+          for (; c < gap_end; ++c) {
+            const int times = touching(c, run.begin, run.end);
+            sum += static_cast<long long>(times) * row[c];
+            count += times;
+          }
+          if (c < hi) c = runs[static_cast<std::size_t>(k)].end;  // skip the clipped run
+        }
+      };
+      if (y > 0) adjacent(y - 1, above, above_last);
+      if (y + 1 < height) adjacent(y + 1, below, below_last);
+      ring_sums_[region] += sum;
+      ring_counts_[region] += count;
     }
-    ClippedRegion region;
-    region.area_px = static_cast<int>(component_.size());
-    region.ring_contrast = ring_count > 0 ? ring_sum / ring_count : 0.0;
+  }
+  for (std::size_t i = 0; i < regions_.size(); ++i) {
+    ClippedRegion& region = regions_[i];
+    const long long count = ring_counts_[i];
+    region.ring_contrast = count > 0 ? static_cast<double>(ring_sums_[i]) / static_cast<double>(count) : 0.0;
     // A region with no ring fills the whole frame: nothing says it is an LED.
-    region.led_core = ring_count > 0 && region.ring_contrast >= min_ring_contrast;
+    region.led_core = count > 0 && region.ring_contrast >= min_ring_contrast;
+  }
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const PixelRuns::Run& run = runs[r];
+    ClippedRegion& region = regions_[static_cast<std::size_t>(region_of_run_[r])];
+    region.area_px += run.end - run.begin;
     const Pixel fill = region.led_core ? static_cast<Pixel>(full_scale)
                                        : static_cast<Pixel>(std::lround(region.ring_contrast));
-    for (int index : component_) at(index) = fill;
-    regions_.push_back(region);
+    Pixel* row = out.ptr<Pixel>(run.y);
+    std::fill(row + run.begin, row + run.end, fill);
   }
-  for (int index : clipped_) state_[static_cast<std::size_t>(index)] = 0;
 }
 
 void ColourContrast::compute(const cv::Mat& bgr, int colour_index, double full_scale,
                              double min_ring_contrast_fraction, cv::Mat& out) {
   const bool sixteen = bgr.depth() == CV_16U;
   out.create(bgr.size(), sixteen ? CV_16UC1 : CV_8UC1);
-  clipped_.clear();
   regions_.clear();
   const int clip_level = clipLevel(full_scale);
   const int scale = static_cast<int>(full_scale);
   const double min_ring = min_ring_contrast_fraction * full_scale;
   if (sixteen) {
     contrastPass<std::uint16_t>(bgr, colour_index, clip_level, out);
-    if (!clipped_.empty()) fillClippedRegions<std::uint16_t>(out, scale, min_ring);
+    if (!runs_.runs().empty()) fillClippedRegions<std::uint16_t>(out, scale, min_ring);
   } else {
     contrastPass<std::uint8_t>(bgr, colour_index, clip_level, out);
-    if (!clipped_.empty()) fillClippedRegions<std::uint8_t>(out, scale, min_ring);
+    if (!runs_.runs().empty()) fillClippedRegions<std::uint8_t>(out, scale, min_ring);
   }
 }
 

@@ -14,5 +14,6 @@ docksight_add_qtest(tst_detectors_simulator SOURCES tst_detectors_simulator.cpp
   LIBRARIES docksight_gradient_detector docksight_threshold_detector)
 docksight_add_qtest(tst_detector_plugins SOURCES tst_detector_plugins.cpp)
 add_dependencies(tst_detector_plugins docksight_detector_threshold docksight_detector_gradient)
+docksight_add_qtest(tst_colour_contrast SOURCES tst_colour_contrast.cpp colour_scene.hpp)
 docksight_add_qtest(tst_colour_detection SOURCES tst_colour_detection.cpp colour_scene.hpp ${DETECTION_TEST_HELPERS}
   LIBRARIES docksight_gradient_detector docksight_threshold_detector)

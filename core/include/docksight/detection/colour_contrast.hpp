@@ -15,6 +15,8 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include "docksight/detection/pixel_runs.hpp"
+
 namespace docksight::core {
 
 class ColourContrast final {
@@ -36,13 +38,17 @@ class ColourContrast final {
  private:
   template <typename Pixel>
   void contrastPass(const cv::Mat& bgr, int colour_index, int clip_level, cv::Mat& out);
+  void labelRegions();
   template <typename Pixel>
   void fillClippedRegions(cv::Mat& out, int full_scale, double min_ring_contrast);
 
-  std::vector<int> clipped_;            // pixel indices (y * width + x) where the LED channel clipped
-  std::vector<std::uint8_t> state_;     // per pixel: 0 other, 1 clipped, 2 clipped and visited
-  std::vector<int> stack_;
-  std::vector<int> component_;
+  // Reused between frames so that a frame allocates (almost) nothing.
+  std::vector<std::uint8_t> clipped_row_;  // per pixel of one row: 1 where the LED channel clipped
+  // The clipped pixels as runs: a lit white surface clips tens of thousands of pixels in a few
+  // hundred runs, which are labelled, ringed and filled as such.
+  PixelRuns runs_;
+  std::vector<int> region_of_run_;
+  std::vector<long long> ring_sums_, ring_counts_;  // per region
   std::vector<ClippedRegion> regions_;
 };
 

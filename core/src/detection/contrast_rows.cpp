@@ -1,0 +1,63 @@
+#include "contrast_rows.hpp"
+
+// One clone per instruction set, chosen by the dynamic loader (GNU ifunc); elsewhere, or with
+// DOCKSIGHT_CPU_DISPATCH off, the kernels compile once for the baseline.
+#if defined(DOCKSIGHT_CPU_DISPATCH) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
+    defined(__linux__)
+#define DOCKSIGHT_ROW_KERNEL __attribute__((target_clones("avx2", "default")))
+#else
+#define DOCKSIGHT_ROW_KERNEL
+#endif
+
+namespace docksight::core::detail {
+
+namespace {
+
+// The colour index is a template argument so that each loop reads fixed offsets of the
+// 3-pixel group, which the vectoriser turns into shuffles; a run-time index would not
+// vectorise. Plain loops, written for the vectoriser: no intrinsics, no early exit.
+template <int kColour, typename Pixel>
+__attribute__((always_inline)) inline bool contrastRowFor(const Pixel* __restrict bgr, int width, int clip_level,
+                                                           Pixel* __restrict out, std::uint8_t* __restrict clipped) {
+  constexpr int kOther1 = (kColour + 1) % 3;
+  constexpr int kOther2 = (kColour + 2) % 3;
+  // Arithmetic in the pixel type, so that the vectoriser keeps 16 or 32 pixels a register
+  // (in int it widens every lane fourfold); the clip level fits: it is at most full scale.
+  const Pixel clip = static_cast<Pixel>(clip_level);
+  std::uint8_t any = 0;
+  for (int x = 0; x < width; ++x) {
+    const Pixel led = bgr[3 * x + kColour];
+    const Pixel o1 = bgr[3 * x + kOther1];
+    const Pixel o2 = bgr[3 * x + kOther2];
+    const Pixel others = o1 > o2 ? o1 : o2;
+    out[x] = static_cast<Pixel>(led > others ? led - others : 0);  // saturating subtraction
+    const std::uint8_t clipped_here = led >= clip ? 1 : 0;
+    clipped[x] = clipped_here;
+    any |= clipped_here;
+  }
+  return any != 0;
+}
+
+template <typename Pixel>
+__attribute__((always_inline)) inline bool contrastRowAny(const Pixel* bgr, int width, int colour_index,
+                                                           int clip_level, Pixel* out, std::uint8_t* clipped) {
+  switch (colour_index) {
+    case 0: return contrastRowFor<0>(bgr, width, clip_level, out, clipped);
+    case 1: return contrastRowFor<1>(bgr, width, clip_level, out, clipped);
+    default: return contrastRowFor<2>(bgr, width, clip_level, out, clipped);
+  }
+}
+
+}  // namespace
+
+DOCKSIGHT_ROW_KERNEL bool contrastRow(const std::uint8_t* bgr, int width, int colour_index, int clip_level,
+                                      std::uint8_t* out, std::uint8_t* clipped) {
+  return contrastRowAny(bgr, width, colour_index, clip_level, out, clipped);
+}
+
+DOCKSIGHT_ROW_KERNEL bool contrastRow(const std::uint16_t* bgr, int width, int colour_index, int clip_level,
+                                      std::uint16_t* out, std::uint8_t* clipped) {
+  return contrastRowAny(bgr, width, colour_index, clip_level, out, clipped);
+}
+
+}  // namespace docksight::core::detail

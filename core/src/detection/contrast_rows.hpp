@@ -1,0 +1,17 @@
+#pragma once
+// One row of the colour-contrast channel in one pass over the interleaved BGR pixels (private
+// to the detection sources): compiled per instruction set, so that the stride-3 reads
+// vectorise with AVX2 where the CPU has it.
+#include <cstdint>
+
+namespace docksight::core::detail {
+
+// For x in [0, width): out[x] = max(0, C - max(O1, O2)) with C the pixel's channel
+// `colour_index` (0 blue, 1 green, 2 red) and O1, O2 the other two; clipped[x] = 1 where
+// C >= clip_level, else 0. Returns whether any pixel of the row clipped.
+bool contrastRow(const std::uint8_t* bgr, int width, int colour_index, int clip_level, std::uint8_t* out,
+                 std::uint8_t* clipped);
+bool contrastRow(const std::uint16_t* bgr, int width, int colour_index, int clip_level, std::uint16_t* out,
+                 std::uint8_t* clipped);
+
+}  // namespace docksight::core::detail
