@@ -3,73 +3,66 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "foreground_scan.hpp"
-
 namespace docksight::core {
-
-using detail::nextForeground;
 
 // 8-connected components of a binary image (non-zero: foreground), numbered from 1 in the order
 // cv::connectedComponents numbers them: by the first 2 x 2 block (blocks in raster order, rows
 // paired from the top) holding a pixel of the component. Two components never share a block,
-// so the order is strict. A flood fill per component: the windows are small and mostly empty,
-// where OpenCV's setup per call costs more than the labelling.
+// so the order is strict. Labelled by runs (maximal horizontal stretches of foreground),
+// joined where runs of adjacent rows touch: an LED's halo or a gradient ring is a few dozen
+// runs of many pixels each, where a pixel-by-pixel flood fill spends its time on its stack.
 int ComponentLabeller::label(const cv::Mat& binary) {
-  cv::Mat& labels = labels_;
-  std::vector<Component>& components = components_;
-  std::vector<int>& stack = stack_;
-  labels.create(binary.size(), CV_32SC1);
-  labels.setTo(0);
-  components.clear();
-  components.emplace_back();  // label 0: background
-  const int cols = binary.cols;
-  const int block_cols = (cols + 1) / 2;
+  labels_.create(binary.size(), CV_32SC1);
+  labels_.setTo(0);
+  components_.clear();
+  components_.emplace_back();  // label 0: background
+  runs_.reset(binary.rows);
+  for (int y = 0; y < binary.rows; ++y) runs_.addRow(y, binary.ptr<std::uint8_t>(y), binary.cols);
+  runs_.join();
+  const std::vector<PixelRuns::Run>& runs = runs_.runs();
+
+  // Each root is its component's first run in raster order: components are numbered as the
+  // pixel order finds them, then measured run by run.
+  const int block_cols = (binary.cols + 1) / 2;
   bool in_block_order = true;
   long long last_block = -1;
-  for (int y = 0; y < binary.rows; ++y) {
-    const std::uint8_t* row = binary.ptr<std::uint8_t>(y);
-    int* label_row = labels.ptr<int>(y);
-    for (int x = nextForeground(row, 0, cols); x < cols; x = nextForeground(row, x + 1, cols)) {
-      if (label_row[x] != 0) continue;
-      const int label = static_cast<int>(components.size());
+  component_of_run_.resize(runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const PixelRuns::Run& run = runs[i];
+    const int root = runs_.root(static_cast<int>(i));
+    int label = 0;
+    if (root == static_cast<int>(i)) {
+      label = static_cast<int>(components_.size());
       Component c;
-      c.left = c.right = x;
-      c.top = c.bottom = y;
-      c.first_block = static_cast<long long>(y / 2) * block_cols + x / 2;
-      label_row[x] = label;
-      stack.assign(1, y * cols + x);
-      while (!stack.empty()) {
-        const int index = stack.back();
-        stack.pop_back();
-        const int cy = index / cols;
-        const int cx = index % cols;
-        ++c.area;
-        c.sum_x += cx;
-        c.sum_y += cy;
-        c.left = std::min(c.left, cx);
-        c.right = std::max(c.right, cx);
-        c.top = std::min(c.top, cy);
-        c.bottom = std::max(c.bottom, cy);
-        c.first_block = std::min(c.first_block, static_cast<long long>(cy / 2) * block_cols + cx / 2);
-        for (int ny = std::max(0, cy - 1); ny <= std::min(binary.rows - 1, cy + 1); ++ny) {
-          const std::uint8_t* nrow = binary.ptr<std::uint8_t>(ny);
-          int* nlabels = labels.ptr<int>(ny);
-          for (int nx = std::max(0, cx - 1); nx <= std::min(cols - 1, cx + 1); ++nx) {
-            if (nrow[nx] != 0 && nlabels[nx] == 0) {
-              nlabels[nx] = label;
-              stack.push_back(ny * cols + nx);
-            }
-          }
-        }
-      }
-      if (c.first_block < last_block) in_block_order = false;
-      last_block = c.first_block;
-      components.push_back(c);
+      c.left = run.begin;
+      c.right = run.end - 1;
+      c.top = c.bottom = run.y;
+      c.first_block = static_cast<long long>(run.y / 2) * block_cols + run.begin / 2;
+      components_.push_back(c);
+    } else {
+      label = component_of_run_[static_cast<std::size_t>(root)];
     }
+    component_of_run_[i] = label;
+    Component& c = components_[static_cast<std::size_t>(label)];
+    const long long length = run.end - run.begin;
+    c.area += static_cast<int>(length);
+    c.sum_x += length * (run.begin + run.end - 1) / 2;  // begin + ... + (end - 1)
+    c.sum_y += length * run.y;
+    c.left = std::min(c.left, run.begin);
+    c.right = std::max(c.right, run.end - 1);
+    c.bottom = std::max(c.bottom, run.y);  // runs come in raster order: top is the first run's
+    c.first_block = std::min(c.first_block, static_cast<long long>(run.y / 2) * block_cols + run.begin / 2);
+    int* label_row = labels_.ptr<int>(run.y);
+    std::fill(label_row + run.begin, label_row + run.end, label);
+  }
+  for (std::size_t label = 1; label < components_.size(); ++label) {
+    const long long block = components_[label].first_block;
+    if (block < last_block) in_block_order = false;
+    last_block = block;
   }
   // Found in pixel order; OpenCV numbers by block.
   if (!in_block_order) renumberInBlockOrder();
-  return static_cast<int>(components.size());
+  return static_cast<int>(components_.size());
 }
 
 void ComponentLabeller::renumberInBlockOrder() {

@@ -7,6 +7,8 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include "docksight/detection/pixel_runs.hpp"
+
 namespace docksight::core {
 
 class ComponentLabeller final {
@@ -33,7 +35,8 @@ class ComponentLabeller final {
   // Reused between calls so that labelling allocates (almost) nothing.
   cv::Mat labels_;
   std::vector<Component> components_;
-  std::vector<int> stack_;
+  PixelRuns runs_;  // the foreground, labelled by runs
+  std::vector<int> component_of_run_;
   std::vector<Component> sorted_;
   std::vector<int> order_;
   std::vector<int> renumber_;
