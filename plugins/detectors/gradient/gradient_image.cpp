@@ -159,17 +159,50 @@ void GradientImage::computeBlurredFused(const cv::Mat& image, const cv::Rect& re
   const float inverse_area = 1.0f / static_cast<float>(blur_px * blur_px);
   const int shift = powerOfTwoShift(scale);
   const std::uint8_t* window[kMaxFusedBlurPx];
+  // A row of G whose five image rows are zero over the columns it reads is zero, and a blurred
+  // row whose blur_px rows of G are zero is zero: both are written, not computed. Exact, and
+  // most of a colour-contrast frame (water, walls) is such rows.
+  const int read_begin = std::max(0, inside_begin - kSobelReach);
+  const int read_end = std::min(width, inside_end + kSobelReach);
+  image_row_zero_.assign(static_cast<std::size_t>(height), kUnknown);
+  const auto image_row_zero = [&](int r) {
+    std::int8_t& known = image_row_zero_[static_cast<std::size_t>(r)];
+    if (known == kUnknown) {
+      const bool zero = image.depth() == CV_16U
+                            ? rows::allZero(image.ptr<std::uint16_t>(r) + read_begin, read_end - read_begin)
+                            : rows::allZero(image.ptr<std::uint8_t>(r) + read_begin, read_end - read_begin);
+      known = zero ? kZero : kNonZero;
+    }
+    return known == kZero;
+  };
+  ring_zero_.assign(static_cast<std::size_t>(blur_px), 0);
   for (int y = rect.y; y < rect.y + rect.height; ++y) {
     const int last_needed = std::min(height - 1, y + radius);
     for (; next_row <= last_needed; ++next_row) {
       std::uint8_t* row = ring_row(next_row);
+      bool zero = true;
+      for (int k = -kSobelReach; k <= kSobelReach && zero; ++k) zero = image_row_zero(reflected(next_row + k, height));
+      ring_zero_[static_cast<std::size_t>(next_row % blur_px)] = zero ? 1 : 0;
+      if (zero) {
+        std::fill(row, row + span, std::uint8_t{0});
+        continue;
+      }
       gradientRow(image, next_row, inside_begin, inside_end, scale, shift, row + (inside_begin - span_begin));
       fillReflectedColumns(row, span_begin, span_begin + span, inside_begin, inside_end, width);
     }
-    for (int k = 0; k < blur_px; ++k) window[k] = ring_row(reflected(y + k - radius, height));
+    bool zero = true;
+    for (int k = 0; k < blur_px; ++k) {
+      const int g = reflected(y + k - radius, height);
+      window[k] = ring_row(g);
+      zero = zero && ring_zero_[static_cast<std::size_t>(g % blur_px)] != 0;
+    }
+    std::uint8_t* out = blurred.ptr<std::uint8_t>(y) + rect.x;
+    if (zero) {
+      std::fill(out, out + rect.width, std::uint8_t{0});
+      continue;
+    }
     rows::sumColumns(window, blur_px, span, column_sums_.data());
-    rows::boxMean(column_sums_.data() + radius, rect.width, radius, inverse_area, box_sums_.data(),
-                  blurred.ptr<std::uint8_t>(y) + rect.x);
+    rows::boxMean(column_sums_.data() + radius, rect.width, radius, inverse_area, box_sums_.data(), out);
   }
 }
 

@@ -42,6 +42,10 @@ class GradientImage final {
   std::vector<std::int16_t> smooth16_, deriv16_;
   std::vector<std::int32_t> smooth32_, deriv32_;
   std::vector<std::uint8_t> ring_;     // the last blur_px rows of G over the blur's span
+  std::vector<std::uint8_t> ring_zero_;  // per ring row: 1 where that row of G is known zero
+  // Per image row, for one fused pass: whether it is zero over the columns the pass reads.
+  static constexpr std::int8_t kUnknown = -1, kNonZero = 0, kZero = 1;
+  std::vector<std::int8_t> image_row_zero_;
   std::vector<std::uint16_t> column_sums_;
   std::vector<std::uint16_t> box_sums_;
   cv::Mat dx_, dy_, abs_dx_, abs_dy_;

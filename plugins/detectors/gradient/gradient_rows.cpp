@@ -173,4 +173,30 @@ void boxMean(const std::uint16_t* sum, int count, int radius, float inverse_area
   }
 }
 
+namespace {
+
+// An OR over blocks of 64 pixels (a reduction the vectoriser takes), one test per block, so that a
+// row with content near its start costs little.
+template <typename Pixel>
+__attribute__((always_inline)) inline bool allZeroOf(const Pixel* __restrict row, int count) {
+  constexpr int kBlock = 64;
+  int x = 0;
+  for (; x + kBlock <= count; x += kBlock) {
+    Pixel any = 0;
+    for (int k = 0; k < kBlock; ++k) any |= row[x + k];
+    if (any != 0) return false;
+  }
+  Pixel any = 0;
+  for (; x < count; ++x) any |= row[x];
+  return any == 0;
+}
+
+}  // namespace
+
+DOCKSIGHT_ROW_KERNEL
+bool allZero(const std::uint8_t* row, int count) { return allZeroOf(row, count); }
+
+DOCKSIGHT_ROW_KERNEL
+bool allZero(const std::uint16_t* row, int count) { return allZeroOf(row, count); }
+
 }  // namespace docksight::plugins::gradient::rows

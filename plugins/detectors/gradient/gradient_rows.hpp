@@ -40,4 +40,9 @@ void sumColumns(const std::uint8_t* const* rows, int row_count, int count, std::
 void boxMean(const std::uint16_t* sum, int count, int radius, float inverse_area, std::uint16_t* scratch,
              std::uint8_t* out);
 
+// Whether row[0 .. count) is all zero: where a colour-contrast channel holds nothing (most of a
+// frame of coloured LEDs), the gradient and its blur are zero too and need no computing.
+bool allZero(const std::uint8_t* row, int count);
+bool allZero(const std::uint16_t* row, int count);
+
 }  // namespace docksight::plugins::gradient::rows
