@@ -1,13 +1,6 @@
 #include "contrast_rows.hpp"
 
-// One clone per instruction set, chosen by the dynamic loader (GNU ifunc); elsewhere, or with
-// DOCKSIGHT_CPU_DISPATCH off, the kernels compile once for the baseline.
-#if defined(DOCKSIGHT_CPU_DISPATCH) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
-    defined(__linux__)
-#define DOCKSIGHT_ROW_KERNEL __attribute__((target_clones("avx2", "default")))
-#else
-#define DOCKSIGHT_ROW_KERNEL
-#endif
+#include "docksight/row_kernel.hpp"
 
 namespace docksight::core::detail {
 
