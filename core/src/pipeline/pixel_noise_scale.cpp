@@ -2,25 +2,34 @@
 
 #include <algorithm>
 
+#include "docksight/pose/pose_observations.hpp"
+#include "docksight/pose/rig_view.hpp"
+
 namespace docksight::core {
 
 std::optional<double> normalisedResidualSquares(const CameraModel& camera, const UuvModel& uuv,
                                                 const std::vector<Correspondence>& correspondences, const Pose& pose) {
-  const Eigen::Matrix3d a = pose.rotation();
-  double sum = 0.0;
+  // The refinement's own chi-square (rig_view.hpp) over these LEDs at this pose.
+  PoseObservations observations;
   for (const Correspondence& c : correspondences) {
     if (c.led_index >= uuv.leds.size() || !(c.sigma_px > 0.0)) return std::nullopt;
-    const auto projected = camera.project(pose.position_m + a * uuv.leds[c.led_index].position_m);
-    if (!projected) return std::nullopt;
-    sum += (c.pixel - *projected).squaredNorm() / (c.sigma_px * c.sigma_px);
+    observations.led_index.push_back(c.led_index);
+    observations.body_m.push_back(uuv.leds[c.led_index].position_m);
+    observations.pixel.push_back(c.pixel);
+    observations.sigma_px.push_back(c.sigma_px);
   }
-  return sum;
+  const RigView view = viewAtOrigin(camera, observations);
+  return rigChiSquare({&view, 1}, pose.rotation(), pose.position_m);
 }
 
 void PixelNoiseScale::configure(std::size_t window_frames, std::size_t min_dof) {
   if (window_frames == window_frames_ && min_dof == min_dof_) return;
   window_frames_ = window_frames;
   min_dof_ = min_dof;
+  dropBeyondWindow();
+}
+
+void PixelNoiseScale::dropBeyondWindow() {
   while (window_.size() > window_frames_) {
     sum_squares_ -= window_.front().residual_squares;
     sum_dof_ -= window_.front().dof;
@@ -33,11 +42,7 @@ void PixelNoiseScale::add(double residual_squares, std::size_t dof) {
   window_.push_back({residual_squares, dof});
   sum_squares_ += residual_squares;
   sum_dof_ += dof;
-  if (window_.size() > window_frames_) {
-    sum_squares_ -= window_.front().residual_squares;
-    sum_dof_ -= window_.front().dof;
-    window_.pop_front();
-  }
+  dropBeyondWindow();
 }
 
 double PixelNoiseScale::varianceFactor() const {

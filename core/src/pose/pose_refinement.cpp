@@ -21,19 +21,6 @@ struct NormalEquations final {
   double chi_square = 0.0;
 };
 
-bool chiSquare(std::span<const RigView> views, const Eigen::Matrix3d& a, const Eigen::Vector3d& t, double& chi_square) {
-  chi_square = 0.0;
-  for (const RigView& view : views) {
-    const PoseObservations& obs = *view.observations;
-    for (std::size_t i = 0; i < obs.size(); ++i) {
-      Eigen::Vector2d pixel;
-      if (!projectWithJacobian(*view.camera, view.toCamera(t + a * obs.body_m[i]), pixel, nullptr)) return false;
-      chi_square += (pixel - obs.pixel[i]).squaredNorm() / (obs.sigma_px[i] * obs.sigma_px[i]);
-    }
-  }
-  return true;
-}
-
 bool normalEquations(std::span<const RigView> views, const Eigen::Matrix3d& a, const Eigen::Vector3d& t,
                      NormalEquations& eq) {
   eq = NormalEquations{};
@@ -110,8 +97,8 @@ RefinementResult refineRigPose(std::span<const RigView> views, const Pose& start
       delta = -ldlt.solve(eq.jtr);
       const Eigen::Matrix3d a_new = exponential(delta.tail<3>()) * a;
       const Eigen::Vector3d t_new = t + delta.head<3>();
-      double chi_new = 0.0;
-      if (delta.allFinite() && chiSquare(views, a_new, t_new, chi_new) && chi_new <= eq.chi_square) {
+      const std::optional<double> chi_new = delta.allFinite() ? rigChiSquare(views, a_new, t_new) : std::nullopt;
+      if (chi_new && *chi_new <= eq.chi_square) {
         accepted = true;
         a = a_new;
         t = t_new;

@@ -65,6 +65,19 @@ std::optional<double> rigReprojectionRms_px(std::span<const RigView> views, cons
   return std::sqrt(sum / static_cast<double>(n));
 }
 
+std::optional<double> rigChiSquare(std::span<const RigView> views, const Eigen::Matrix3d& a, const Eigen::Vector3d& t) {
+  double chi_square = 0.0;
+  for (const RigView& view : views) {
+    const PoseObservations& obs = *view.observations;
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      Eigen::Vector2d pixel;
+      if (!projectWithJacobian(*view.camera, view.toCamera(t + a * obs.body_m[i]), pixel, nullptr)) return std::nullopt;
+      chi_square += (pixel - obs.pixel[i]).squaredNorm() / (obs.sigma_px[i] * obs.sigma_px[i]);
+    }
+  }
+  return chi_square;
+}
+
 std::optional<double> rigParaxialRms_px(std::span<const RigView> views, const Pose& pose) {
   const Eigen::Matrix3d a = pose.rotation();
   double sum = 0.0;

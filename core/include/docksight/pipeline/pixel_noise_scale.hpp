@@ -47,6 +47,8 @@ class PixelNoiseScale final {
   static constexpr double kMaxFactor = 1e4;
 
  private:
+  void dropBeyondWindow();
+
   struct Entry {
     double residual_squares;
     std::size_t dof;

@@ -37,6 +37,9 @@ Result<Matrix6d> rigPoseInformation(std::span<const RigView> views, const Pose& 
 // RMS pixel misfit over every view's LEDs through the full camera models; empty when an LED
 // does not project or there is none.
 std::optional<double> rigReprojectionRms_px(std::span<const RigView> views, const Pose& pose);
+// Sum over every view's LEDs of |measured - reprojected|^2 / sigma^2 at rotation `a` and
+// position `t` (full camera model); empty when an LED does not project.
+std::optional<double> rigChiSquare(std::span<const RigView> views, const Eigen::Matrix3d& a, const Eigen::Vector3d& t);
 
 // The same in the paraxial model the (P, Q) least squares fits (C times the (P, Q) misfit).
 std::optional<double> rigParaxialRms_px(std::span<const RigView> views, const Pose& pose);
