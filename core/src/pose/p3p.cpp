@@ -261,7 +261,8 @@ Matrix3 triangleFrame(const std::array<Vector3, 3>& p) {
   return f;
 }
 
-std::size_t solve(const std::array<Eigen::Vector2d, 3>& pq, const std::array<Vector3, 3>& x, std::array<Pose, 4>& out) {
+std::size_t solve(const std::array<Eigen::Vector2d, 3>& pq, const std::array<Vector3, 3>& x,
+                  std::array<RigidTransform, 4>& out) {
   for (std::size_t i = 0; i < 3; ++i)
     if (!pq[i].allFinite() || !x[i].allFinite()) return 0;
   // Collinear body points give a one-parameter family, not a finite set.
@@ -361,12 +362,8 @@ std::size_t solve(const std::array<Eigen::Vector2d, 3>& pq, const std::array<Vec
         on_rays = p.x() > 0.0 && (p.normalized() - y[i]).norm() <= kRayResidual;
       }
       if (!on_rays) continue;
-      const Pose pose = Pose::fromRotation(rotation, position);
-      bool in_front = pose.isFinite();
-      for (std::size_t i = 0; i < 3 && in_front; ++i) in_front = pose.toCamera(x[i]).x() > 0.0;
-      if (!in_front) continue;
       found_depths[count] = l;
-      out[count++] = pose;
+      out[count++] = RigidTransform{rotation, position};
     }
   }
   return count;
@@ -387,8 +384,24 @@ void poseToOpenCv(const Pose& pose, Eigen::Matrix3d& rotation_cv, Eigen::Vector3
 }
 
 std::size_t enumerateP3P(const std::array<Eigen::Vector2d, 3>& pq, const std::array<Eigen::Vector3d, 3>& x,
-                         std::array<Pose, 4>& out) {
+                         std::array<RigidTransform, 4>& out) {
   return p3p::solve(pq, x, out);
+}
+
+std::size_t enumerateP3P(const std::array<Eigen::Vector2d, 3>& pq, const std::array<Eigen::Vector3d, 3>& x,
+                         std::array<Pose, 4>& out) {
+  std::array<RigidTransform, 4> rigid;
+  const std::size_t solutions = p3p::solve(pq, x, rigid);
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < solutions; ++k) {
+    // The Euler form must reproduce the points in front of the camera (it does, except where
+    // it is not finite).
+    const Pose pose = Pose::fromRotation(rigid[k].rotation, rigid[k].position_m);
+    bool in_front = pose.isFinite();
+    for (std::size_t i = 0; i < 3 && in_front; ++i) in_front = pose.toCamera(x[i]).x() > 0.0;
+    if (in_front) out[count++] = pose;
+  }
+  return count;
 }
 
 std::vector<Pose> enumerateP3P(const std::array<Eigen::Vector2d, 3>& pq, const std::array<Eigen::Vector3d, 3>& x) {

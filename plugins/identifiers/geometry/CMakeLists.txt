@@ -1,6 +1,6 @@
 # The "geometry" LED identifier. The rule is a static library so that tests and benchmarks
 # link it; the plugin module wraps it in its factory.
-add_library(docksight_geometry_identifier STATIC geometry_identifier.cpp layout_assignment.cpp)
+add_library(docksight_geometry_identifier STATIC geometry_identifier.cpp layout_analysis.cpp layout_assignment.cpp)
 docksight_embed_metadata(docksight_geometry_identifier METADATA metadata.json
   NAMESPACE docksight::plugins::geometry)
 target_include_directories(docksight_geometry_identifier PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

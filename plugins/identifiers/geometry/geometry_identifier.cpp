@@ -31,6 +31,9 @@ const core::ParameterBinder<GeometrySettings>& geometryParameterBinder() {
        {"attitude_sigma_deg", {&S::assignment, &O::attitude_sigma_deg}},
        {"prior_tolerance", {&S::assignment, &O::prior_tolerance}},
        {"refined_hypotheses", {&S::assignment, &O::refined_hypotheses}},
+       {"symmetry_tolerance_m", {&S::assignment, &O::symmetry_tolerance_m}},
+       {"ambiguity_chi_square", {&S::assignment, &O::ambiguity_chi_square}},
+       {"rival_chi_square", {&S::assignment, &O::rival_chi_square}},
        {"guess_homing_led", &S::guess_homing_led}});
   return binder;
 }
@@ -57,12 +60,22 @@ core::Result<std::vector<core::LedIdentity>> GeometryIdentifier::identify(const 
     if (index >= input.detections->size()) return core::Status::error(std::string(kPluginId) + ": candidate out of range");
     chosen.push_back((*input.detections)[index]);
   }
-  auto assigned = assignLedsByLayout(chosen, *input.uuv, *input.camera, settings_.assignment, input.prior_pose);
+  if (!layout_ || !layout_->describes(*input.uuv, settings_.assignment.symmetry_tolerance_m)) {
+    auto layout = analyseLayout(*input.uuv, settings_.assignment.symmetry_tolerance_m, kMaxLayoutLeds);
+    if (!layout) return core::Status::error(std::string(kPluginId) + ": " + layout.error());
+    layout_ = std::move(layout).value();
+    inherited_ambiguity_ = false;
+  }
+  auto assigned = identifyByLayout(chosen, *input.uuv, *layout_, *input.camera, settings_.assignment,
+                                   input.prior_pose);
   if (!assigned) return core::Status::error(std::string(kPluginId) + ": " + assigned.error());
-  for (const auto& c : assigned.value()) {
+  const bool ambiguous =
+      assigned->ambiguous || (assigned->ambiguous_without_prior && input.sequence && inherited_ambiguity_);
+  if (!assigned->correspondences.empty() && input.sequence) inherited_ambiguity_ = ambiguous;
+  for (const auto& c : assigned->correspondences) {
     for (std::size_t i = 0; i < chosen.size(); ++i) {
       if (chosen[i].centroid_px.x == c.pixel.x() && chosen[i].centroid_px.y == c.pixel.y()) {
-        identities.push_back({input.candidates[i], c.led_index, 1.0, kLayoutMethod, false});
+        identities.push_back({input.candidates[i], c.led_index, 1.0, kLayoutMethod, ambiguous});
         break;
       }
     }

@@ -1,6 +1,11 @@
 #pragma once
 // The "geometry" identifier: the layout rule (layout_assignment.hpp) with its options bound to
-// the schema of metadata.json, and the homing guess for one or two tracked LEDs.
+// the schema of metadata.json, and the homing guess for one or two tracked LEDs. It keeps the
+// layout's analysis between frames, and whether the lock it holds began ambiguous: a prior
+// carried from an ambiguous frame tells symmetric assignments apart only by repeating the
+// first frame's guess, so the ambiguity stays until the sequence is reset.
+#include <optional>
+
 #include "docksight/interfaces/led_identifier.hpp"
 #include "docksight/parameter_binding.hpp"
 #include "layout_assignment.hpp"
@@ -20,12 +25,14 @@ class GeometryIdentifier final : public core::LedIdentifier {
 
   core::Status setParameters(const core::ParameterSet& parameters) override;
   core::Result<std::vector<core::LedIdentity>> identify(const core::IdentifierInput& input) override;
-  void reset() override {}  // the rule keeps no history: the prior comes with each frame
+  void reset() override { inherited_ambiguity_ = false; }
 
   const GeometrySettings& settings() const { return settings_; }
 
  private:
   GeometrySettings settings_;
+  std::optional<LayoutAnalysis> layout_;
+  bool inherited_ambiguity_ = false;
 };
 
 }  // namespace docksight::plugins::geometry

@@ -8,8 +8,10 @@
 #include <numbers>
 #include <string>
 #include <unordered_map>
+#include <utility>
 
 #include "docksight/pose/led_visibility.hpp"
+#include "docksight/pose/pose_consistency.hpp"
 #include "docksight/pose/p3p.hpp"
 #include "docksight/pose/pose_observations.hpp"
 #include "docksight/pose/pose_refinement.hpp"
@@ -21,23 +23,59 @@ using namespace core;
 
 namespace {
 
-constexpr std::size_t kMaxLeds = 8;
+constexpr std::size_t kMaxCandidates = kMaxLayoutLeds * kMaxCandidatesPerLed;
 constexpr int kNoLed = -1;
+// The screen compares normalised coordinates against a pixel gate: distortion and the port
+// change the local scale between the two, so the screen's gate is this much wider.
+constexpr double kScreenSlack = 1.5;
 
 struct Hypothesis final {
   Pose pose;
-  std::array<int, kMaxLeds> led_of_detection{};  // kNoLed for a detection taken for no LED
+  std::array<std::int8_t, kMaxCandidates> led_of_detection{};  // kNoLed for a detection taken for no LED
   std::size_t matched = 0;
   std::size_t missed = 0;  // LEDs predicted visible without a detection
   double cost = std::numeric_limits<double>::infinity();
+  double prior_cost = 0.0;  // the part of `cost` the prior adds
+  // After refinement: the matched LEDs' chi-square at the pixel noise, and whether pixel noise
+  // explains it (below its 99.9 % point).
+  double fit_chi_square = std::numeric_limits<double>::infinity();
+  bool fits_noise = false;
 
-  // The assignment packed in 4 bits per detection, for de-duplication.
+  // The assignment hashed (FNV-1a), for de-duplication.
   std::uint64_t key(std::size_t m) const {
-    std::uint64_t k = 0;
-    for (std::size_t i = 0; i < m; ++i) k = (k << 4) | static_cast<std::uint64_t>(led_of_detection[i] + 1);
+    std::uint64_t k = 1469598103934665603ull;
+    for (std::size_t i = 0; i < m; ++i) {
+      k ^= static_cast<std::uint8_t>(led_of_detection[i] + 1);
+      k *= 1099511628211ull;
+    }
     return k;
   }
+  // Four or more LEDs matched, none predicted visible left without a detection and every
+  // candidate explained: another assignment could only match as well by a coincidence of
+  // every point. (With a detection left over, a competitor that explains as many differently
+  // may fit about as well: a reflection where a tilted vehicle's nose would be.)
+  bool conclusive(std::size_t m) const {
+    return std::isfinite(cost) && matched >= 4 && missed == 0 && matched == m;
+  }
+  // The prior's hypothesis settles a tracking frame when it matches four or more LEDs, misses
+  // none and fits at the level of the pixel noise: a competitor would have to beat it by more
+  // than the prior's cost of leaving the track.
+  bool settles() const { return std::isfinite(cost) && matched >= 4 && missed == 0 && fits_noise; }
+  // Amid clutter (most candidates unexplained) four points leave two degrees of freedom, which
+  // chance fits among thousands of hypotheses pass; five or more LEDs at the noise level do not.
+  bool standsOutOfClutter() const { return settles() && matched >= 5; }
 };
+
+// The image of `pose` under a layout symmetry: the pose that puts LED led_image[j] where
+// `pose` puts LED j (camera = R' (S x + s) + t' = R x + t).
+RigidTransform symmetricImage(const RigidTransform& pose, const LayoutSymmetry& symmetry) {
+  RigidTransform image;
+  image.rotation = pose.rotation * symmetry.motion.rotation.transpose();
+  image.position_m = pose.position_m - image.rotation * symmetry.motion.position_m;
+  return image;
+}
+
+RigidTransform rigidOf(const Pose& pose) { return RigidTransform{pose.rotation(), pose.position_m}; }
 
 // Matches the candidate detections to the LEDs a pose predicts and scores the result (lower is
 // better), in units of squared normalised residual: a matched LED costs (r / sigma)^2 with
@@ -47,7 +85,10 @@ class HypothesisScorer final {
  public:
   HypothesisScorer(const UuvModel& uuv, const CameraModel& camera, const LedAssignmentOptions& options,
                    const std::vector<Eigen::Vector2d>& pixels, const std::optional<Pose>& prior)
-      : uuv_(uuv), camera_(camera), options_(options), pixels_(pixels), prior_(prior) {}
+      : uuv_(uuv), camera_(camera), options_(options), pixels_(pixels), prior_(prior),
+        predicted_(uuv.leds.size()) {
+    pairs_.reserve(uuv.leds.size() * pixels.size());
+  }
 
   bool inAttitudeWindow(const Pose& pose) const {
     return std::abs(wrapAngle(pose.roll_rad)) <= degToRad(options_.max_roll_deg) &&
@@ -56,59 +97,49 @@ class HypothesisScorer final {
                degToRad(options_.max_yaw_offset_deg);
   }
 
-  Hypothesis score(const Pose& pose, double gate_fraction) const {
+  Hypothesis score(const Pose& pose, double gate_fraction) {
     Hypothesis h;
     h.pose = pose;
     h.led_of_detection.fill(kNoLed);
     const std::size_t n = uuv_.leds.size();
     const std::size_t m = pixels_.size();
     const Eigen::Vector3d camera_in_body = cameraInBody_m(pose);
-    std::array<PredictedLed, kMaxLeds> predicted;
-    double extent_px = 0.0;
+    double extent_px = 0.0;  // the layout's extent: the largest distance between predicted pixels
     for (std::size_t j = 0; j < n; ++j) {
-      predicted[j] = predictLed(pose, uuv_.leds[j], uuv_.hull, camera_, camera_in_body, options_.visibility_margin_m,
-                                options_.image_margin_px);
-      if (!predicted[j].pixel) continue;
+      predicted_[j] = predictLed(pose, uuv_.leds[j], uuv_.hull, camera_, camera_in_body, options_.visibility_margin_m,
+                                 options_.image_margin_px);
+      if (!predicted_[j].pixel) continue;
       for (std::size_t k = 0; k < j; ++k)
-        if (predicted[k].pixel) extent_px = std::max(extent_px, (*predicted[j].pixel - *predicted[k].pixel).norm());
+        if (predicted_[k].pixel) extent_px = std::max(extent_px, (*predicted_[j].pixel - *predicted_[k].pixel).norm());
     }
-    const double gate_px =
-        std::max(options_.gate_sigma * options_.pixel_sigma_px, gate_fraction * extent_px);
+    const double gate_px = std::max(options_.gate_sigma * options_.pixel_sigma_px, gate_fraction * extent_px);
     const double sigma_px = gate_px / options_.gate_sigma;
     const double outlier_cost = options_.gate_sigma * options_.gate_sigma;
 
     // Greedy one-to-one matching, nearest pairs first (the gate is small against the LEDs'
     // separation, so greedy and optimal agree whenever the hypothesis is right).
-    struct Pair {
-      double distance_px;
-      std::size_t detection;
-      std::size_t led;
-    };
-    std::array<Pair, kMaxLeds * kMaxLeds> pairs{};
-    std::size_t n_pairs = 0;
+    pairs_.clear();
     for (std::size_t j = 0; j < n; ++j) {
-      if (predicted[j].visibility == LedVisibility::Hidden || !predicted[j].pixel) continue;
+      if (predicted_[j].visibility == LedVisibility::Hidden || !predicted_[j].pixel) continue;
       for (std::size_t i = 0; i < m; ++i) {
-        const double d = (pixels_[i] - *predicted[j].pixel).norm();
-        if (d <= gate_px) pairs[n_pairs++] = {d, i, j};
+        const double d = (pixels_[i] - *predicted_[j].pixel).norm();
+        if (d <= gate_px) pairs_.push_back({d, i, j});
       }
     }
-    std::sort(pairs.begin(), pairs.begin() + static_cast<std::ptrdiff_t>(n_pairs),
-              [](const Pair& a, const Pair& b) { return a.distance_px < b.distance_px; });
-    std::array<bool, kMaxLeds> led_used{};
+    std::sort(pairs_.begin(), pairs_.end(), [](const Pair& a, const Pair& b) { return a.distance_px < b.distance_px; });
+    std::array<bool, kMaxLayoutLeds> led_used{};
     double cost = 0.0;
-    for (std::size_t p = 0; p < n_pairs; ++p) {
-      const Pair& pair = pairs[p];
+    for (const Pair& pair : pairs_) {
       if (led_used[pair.led] || h.led_of_detection[pair.detection] != kNoLed) continue;
       led_used[pair.led] = true;
-      h.led_of_detection[pair.detection] = static_cast<int>(pair.led);
+      h.led_of_detection[pair.detection] = static_cast<std::int8_t>(pair.led);
       ++h.matched;
       const double r = pair.distance_px / sigma_px;
       cost += r * r;
     }
     cost += outlier_cost * static_cast<double>(m - h.matched);
     for (std::size_t j = 0; j < n; ++j)
-      if (predicted[j].visibility == LedVisibility::Visible && !led_used[j]) ++h.missed;
+      if (predicted_[j].visibility == LedVisibility::Visible && !led_used[j]) ++h.missed;
     cost += outlier_cost * static_cast<double>(h.missed);
 
     const double attitude_sigma = degToRad(options_.attitude_sigma_deg);
@@ -119,15 +150,16 @@ class HypothesisScorer final {
     }
     if (prior_ && options_.prior_tolerance > 0.0) {
       const double d = poseDistance(pose, *prior_) / options_.prior_tolerance;
-      cost += std::min(d * d, outlier_cost);
+      h.prior_cost = std::min(d * d, outlier_cost);
+      cost += h.prior_cost;
     }
     h.cost = cost;
     return h;
   }
 
-  // The maximum-likelihood pose of the hypothesis' matched LEDs; the hypothesis' own pose when
-  // fewer than three are matched or the fit fails.
-  Pose refine(const Hypothesis& h) const {
+  // The maximum-likelihood pose of the hypothesis' matched LEDs and its chi-square; the
+  // hypothesis' own pose (and no chi-square) when fewer than three are matched or the fit fails.
+  std::pair<Pose, double> refine(const Hypothesis& h) const {
     PoseObservations observations;
     for (std::size_t i = 0; i < pixels_.size(); ++i) {
       if (h.led_of_detection[i] == kNoLed) continue;
@@ -140,20 +172,81 @@ class HypothesisScorer final {
       observations.normalised.push_back(*normalised);
       observations.sigma_px.push_back(options_.pixel_sigma_px);
     }
-    if (observations.size() < 3) return h.pose;
+    const double none = std::numeric_limits<double>::infinity();
+    if (observations.size() < 3) return {h.pose, none};
     RefinementOptions refinement;
     refinement.max_iterations = 10;
     refinement.step_tolerance = 1e-8;
     const RefinementResult result = refinePose(camera_, observations, h.pose, refinement);
-    return result.pose.isFinite() ? result.pose : h.pose;
+    if (!result.pose.isFinite()) return {h.pose, none};
+    return {result.pose, result.chi_square};
   }
 
  private:
+  struct Pair {
+    double distance_px;
+    std::size_t detection;
+    std::size_t led;
+  };
+
   const UuvModel& uuv_;
   const CameraModel& camera_;
   const LedAssignmentOptions& options_;
   const std::vector<Eigen::Vector2d>& pixels_;
   const std::optional<Pose>& prior_;
+  std::vector<PredictedLed> predicted_;
+  std::vector<Pair> pairs_;
+};
+
+// The cheap screen of a P3P pose: how many LEDs besides the seed triple land, in normalised
+// coordinates, within a (wide) gate of a detection other than the seed's. An upper bound of
+// what the full test can match: it ignores the hull and the image border.
+class PoseScreen final {
+ public:
+  PoseScreen(const std::vector<Eigen::Vector3d>& leds_m, const std::vector<Eigen::Vector2d>& normalised,
+             const CameraModel& camera, const LedAssignmentOptions& options)
+      : leds_m_(leds_m), normalised_(normalised), projected_(leds_m.size()), in_front_(leds_m.size()) {
+    const double focal_px = std::min(camera.fx_px, camera.fy_px);
+    min_gate_ = kScreenSlack * options.gate_sigma * options.pixel_sigma_px / focal_px;
+    gate_fraction_ = kScreenSlack * options.seed_gate_fraction;
+  }
+
+  std::size_t matches(const RigidTransform& pose, const std::array<std::size_t, 3>& seed_leds,
+                      const std::array<std::size_t, 3>& seed_detections) {
+    Eigen::Vector2d low = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector2d high = -low;
+    for (std::size_t j = 0; j < leds_m_.size(); ++j) {
+      const Eigen::Vector3d c = pose.rotation * leds_m_[j] + pose.position_m;
+      in_front_[j] = c.x() > 0.0;
+      if (!in_front_[j]) continue;
+      projected_[j] = Eigen::Vector2d(c.y() / c.x(), c.z() / c.x());
+      low = low.cwiseMin(projected_[j]);
+      high = high.cwiseMax(projected_[j]);
+    }
+    const double extent = (high - low).allFinite() ? (high - low).norm() : 0.0;
+    const double gate = std::max(min_gate_, gate_fraction_ * extent);
+    const double gate2 = gate * gate;
+    std::size_t count = 3;
+    for (std::size_t j = 0; j < leds_m_.size(); ++j) {
+      if (!in_front_[j] || j == seed_leds[0] || j == seed_leds[1] || j == seed_leds[2]) continue;
+      for (std::size_t i = 0; i < normalised_.size(); ++i) {
+        if (i == seed_detections[0] || i == seed_detections[1] || i == seed_detections[2]) continue;
+        if ((normalised_[i] - projected_[j]).squaredNorm() <= gate2) {
+          ++count;
+          break;
+        }
+      }
+    }
+    return count;
+  }
+
+ private:
+  const std::vector<Eigen::Vector3d>& leds_m_;
+  const std::vector<Eigen::Vector2d>& normalised_;
+  std::vector<Eigen::Vector2d> projected_;
+  std::vector<char> in_front_;
+  double min_gate_ = 0.0;
+  double gate_fraction_ = 0.0;
 };
 
 std::optional<std::string> optionsProblem(const LedAssignmentOptions& o) {
@@ -168,24 +261,29 @@ std::optional<std::string> optionsProblem(const LedAssignmentOptions& o) {
   if (!(o.attitude_sigma_deg >= 0.0) || !(o.prior_tolerance >= 0.0))
     return "attitude sigma and prior tolerance must be non-negative";
   if (o.refined_hypotheses < 1) return "at least one hypothesis must be refined";
+  if (!(o.symmetry_tolerance_m >= 0.0) || !(o.ambiguity_chi_square >= 0.0) || !(o.rival_chi_square >= 0.0))
+    return "symmetry tolerance and ambiguity margins must be non-negative";
   return std::nullopt;
 }
 
 }  // namespace
 
-Result<std::vector<Correspondence>> assignLedsByLayout(const std::vector<Detection>& detections, const UuvModel& uuv,
-                                                       const CameraModel& camera, const LedAssignmentOptions& options,
-                                                       const std::optional<Pose>& prior) {
+Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detections, const UuvModel& uuv,
+                                          const LayoutAnalysis& layout, const CameraModel& camera,
+                                          const LedAssignmentOptions& options, const std::optional<Pose>& prior) {
   const std::size_t n_leds = uuv.leds.size();
-  if (n_leds < 3 || n_leds > kMaxLeds)
-    return Status::error("LED assignment: the layout rule handles models of 3 to 8 LEDs, this one has " +
-                         std::to_string(n_leds));
+  if (n_leds < 3 || n_leds > kMaxLayoutLeds)
+    return Status::error("LED assignment: the layout rule handles models of 3 to " + std::to_string(kMaxLayoutLeds) +
+                         " LEDs, this one has " + std::to_string(n_leds));
   if (auto problem = optionsProblem(options)) return Status::error("LED assignment: " + *problem);
+  if (!layout.describes(uuv, options.symmetry_tolerance_m))
+    return Status::error("LED assignment: the layout analysis is of another model");
   if (auto problem = camera.validate()) return Status::error("LED assignment: " + *problem);
   if (prior && !prior->isFinite()) return Status::error("LED assignment: the prior pose is not finite");
 
   // The best detections (fused detections come best first).
-  const std::size_t max_candidates = std::min(options.max_candidates, kMaxLeds);
+  const std::size_t max_candidates =
+      std::min({options.max_candidates, kMaxCandidatesPerLed * n_leds, kMaxCandidates});
   std::vector<Eigen::Vector2d> pq, pixels;
   for (const Detection& det : detections) {
     if (pq.size() == max_candidates) break;
@@ -197,96 +295,206 @@ Result<std::vector<Correspondence>> assignLedsByLayout(const std::vector<Detecti
     pixels.push_back(pixel);
   }
   const std::size_t m = pq.size();
-  if (m < 3) return std::vector<Correspondence>{};
+  LayoutAssignment assignment;
+  if (m < 3) return assignment;
+  // The layout must explain most of the candidates (a few LED-like points picked out of a
+  // field of clutter fit some pose by chance), unless it explains four or more LEDs and
+  // misses none it predicts visible: a coincidence of that many points is no chance fit.
+  const std::size_t most = std::max<std::size_t>(3, m / 2 + 1);
 
-  // Ordered LED triples whose body points span a plane (collinear ones fix no pose).
-  std::vector<std::array<std::size_t, 3>> led_triples;
-  for (std::size_t a = 0; a < n_leds; ++a)
-    for (std::size_t b = 0; b < n_leds; ++b)
-      for (std::size_t c = 0; c < n_leds; ++c) {
-        if (a == b || b == c || a == c) continue;
-        const Eigen::Vector3d ab = uuv.leds[b].position_m - uuv.leds[a].position_m;
-        const Eigen::Vector3d ac = uuv.leds[c].position_m - uuv.leds[a].position_m;
-        if (ab.cross(ac).norm() <= 1e-9 * std::max(ab.squaredNorm(), ac.squaredNorm())) continue;
-        led_triples.push_back({a, b, c});
-      }
-  if (led_triples.empty()) return Status::error("LED assignment: the model's LEDs are collinear");
-
-  const HypothesisScorer scorer(uuv, camera, options, pixels, prior);
+  HypothesisScorer scorer(uuv, camera, options, pixels, prior);
+  PoseScreen screen(layout.positions_m, pq, camera, options);
   // Refinement: fit every matched LED, match again with the tight gate, refit when the
   // matching changed.
+  std::array<double, 2 * kMaxLayoutLeds> noise_limit{};  // by degrees of freedom, 0: not yet computed
+  const auto fitsNoise = [&](const Hypothesis& h) {
+    if (h.matched < 4 || !std::isfinite(h.fit_chi_square)) return false;
+    const std::size_t dof = 2 * h.matched - 6;
+    if (noise_limit[dof] == 0.0) noise_limit[dof] = chiSquareQuantile(0.999, static_cast<double>(dof));
+    return h.fit_chi_square <= noise_limit[dof];
+  };
   const auto refineHypothesis = [&](Hypothesis h) {
     for (int pass = 0; pass < 3; ++pass) {
-      const Pose refined = scorer.refine(h);
+      const auto [refined, chi_square] = scorer.refine(h);
       if (!scorer.inAttitudeWindow(refined)) {
         h.cost = std::numeric_limits<double>::infinity();
         break;
       }
-      const Hypothesis next = scorer.score(refined, options.gate_fraction);
+      Hypothesis next = scorer.score(refined, options.gate_fraction);
       const bool same = next.key(m) == h.key(m);
+      // The chi-square belongs to the matching it was fitted to.
+      if (same) next.fit_chi_square = chi_square;
       h = next;
       if (same && pass > 0) break;
     }
+    h.fits_noise = fitsNoise(h);
     return h;
   };
 
-  // Seeds: every detection triple on every LED triple, scored with the loose gate; of each
-  // triple's distinct assignments the best few are refined. The search stops early once a
-  // refined hypothesis explains every candidate with four or more LEDs and misses no LED it
-  // predicts visible: another assignment can then only fit worse.
   Hypothesis best;
+  // Every refined hypothesis, for the runner-up: another assignment that costs about as much
+  // as the winner makes the identification ambiguous.
+  std::vector<Hypothesis> refined;
+  // While tracking, the prior alone usually explains every LED.
+  bool from_prior = false;
+  if (prior && scorer.inAttitudeWindow(*prior)) {
+    const Hypothesis seed = scorer.score(*prior, options.seed_gate_fraction);
+    if (seed.matched >= 3) {
+      best = refineHypothesis(seed);
+      refined.push_back(best);
+      from_prior = best.settles();
+    }
+  }
+
+  // Seeds: detection triples, best first (in colex order: every triple of the first k
+  // candidates before any with candidate k + 1), on the seed LED triples and their symmetric
+  // images, scored with the loose gate; of each triple's distinct assignments the best few are
+  // refined.
   std::unordered_map<std::uint64_t, bool> refined_keys;
   std::unordered_map<std::uint64_t, Hypothesis> seeds;
   std::vector<Hypothesis> ranked;
-  bool conclusive = false;
-  std::array<Pose, 4> poses;
-  for (std::size_t a = 0; a < m && !conclusive; ++a)
-    for (std::size_t b = a + 1; b < m && !conclusive; ++b)
-      for (std::size_t c = b + 1; c < m && !conclusive; ++c) {
-        const std::array<Eigen::Vector2d, 3> rays{pq[a], pq[b], pq[c]};
-        seeds.clear();
-        for (const auto& t : led_triples) {
-          const std::array<Eigen::Vector3d, 3> body{uuv.leds[t[0]].position_m, uuv.leds[t[1]].position_m,
-                                                    uuv.leds[t[2]].position_m};
-          const std::size_t n_poses = enumerateP3P(rays, body, poses);
-          for (std::size_t k = 0; k < n_poses; ++k) {
-            const Pose& pose = poses[k];
-            if (!scorer.inAttitudeWindow(pose)) continue;
-            Hypothesis h = scorer.score(pose, options.seed_gate_fraction);
-            if (h.matched < 3) continue;
-            auto [it, inserted] = seeds.try_emplace(h.key(m), h);
-            if (!inserted && h.cost < it->second.cost) it->second = h;
-          }
-        }
-        ranked.clear();
-        for (auto& [key, h] : seeds)
-          if (!refined_keys.count(key)) ranked.push_back(h);
-        const std::size_t keep = std::min(options.refined_hypotheses, ranked.size());
-        std::partial_sort(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(keep), ranked.end(),
-                          [](const Hypothesis& x, const Hypothesis& y) { return x.cost < y.cost; });
-        for (std::size_t r = 0; r < keep; ++r) {
-          refined_keys[ranked[r].key(m)] = true;
-          const Hypothesis h = refineHypothesis(ranked[r]);
-          if (h.cost < best.cost) best = h;
-        }
-        conclusive = std::isfinite(best.cost) && best.matched >= 4 && best.matched == m && best.missed == 0;
+  std::array<RigidTransform, 4> roots;
+  const double outlier_cost = options.gate_sigma * options.gate_sigma;
+  // A winner that fits at the noise level but leaves detections over is final only when no
+  // single substitution does as well: one leftover detection taken for one of its LEDs, the
+  // pose refitted (a reflection where a tilted vehicle's nose would be is such a competitor).
+  // Competitors that differ in two or more detections would need that many coincidences.
+  std::uint64_t checked_key = 0;
+  bool checked = false;
+  const auto settledAmidClutter = [&](const Hypothesis& candidate) {
+    if (!candidate.standsOutOfClutter()) return false;
+    const Hypothesis winner = candidate;  // `candidate` is `best`, which a competitor may replace
+    const std::uint64_t key = winner.key(m);
+    if (checked && key == checked_key) return false;  // checked, and a competitor was found
+    checked = true;
+    checked_key = key;
+    for (std::size_t u = 0; u < m; ++u) {
+      if (winner.led_of_detection[u] != kNoLed) continue;
+      for (std::size_t i = 0; i < m; ++i) {
+        if (winner.led_of_detection[i] == kNoLed) continue;
+        Hypothesis swapped = winner;
+        swapped.led_of_detection[u] = winner.led_of_detection[i];
+        swapped.led_of_detection[i] = kNoLed;
+        const Hypothesis competitor = refineHypothesis(swapped);
+        if (!std::isfinite(competitor.cost) || competitor.key(m) == key) continue;
+        refined.push_back(competitor);
+        if (competitor.cost < best.cost) best = competitor;
+        if (competitor.cost < winner.cost + options.ambiguity_chi_square) return false;
       }
+    }
+    return true;
+  };
+  // Branch and bound: a hypothesis matching k detections costs at least an outlier for each of
+  // the other m - k, so coming within the ambiguity margin of the best needs more than
+  // m - (best + margin) / outlier.
+  const auto neededToCompete = [&](std::size_t required) {
+    if (!std::isfinite(best.cost)) return required;
+    const double bound = static_cast<double>(m) - (best.cost + options.ambiguity_chi_square) / outlier_cost;
+    return bound >= static_cast<double>(required) ? static_cast<std::size_t>(std::floor(bound)) + 1 : required;
+  };
+  const auto search = [&](std::size_t required) {
+    for (std::size_t c = 2; c < m; ++c)
+      for (std::size_t b = 1; b < c; ++b)
+        for (std::size_t a = 0; a < b; ++a) {
+          const std::size_t needed = neededToCompete(required);
+          if (needed > n_leds) return;
+          const std::array<Eigen::Vector2d, 3> rays{pq[a], pq[b], pq[c]};
+          seeds.clear();
+          for (const auto& t : layout.seed_triples) {
+            const std::array<Eigen::Vector3d, 3> body{layout.positions_m[t[0]], layout.positions_m[t[1]],
+                                                      layout.positions_m[t[2]]};
+            const std::size_t n_roots = enumerateP3P(rays, body, roots);
+            for (std::size_t k = 0; k < n_roots; ++k) {
+              // The screen is the same for every symmetric image: they put the same LEDs on
+              // the same rays.
+              if (screen.matches(roots[k], t, {a, b, c}) < needed) continue;
+              for (std::size_t g = 0; g <= layout.symmetries.size(); ++g) {
+                const RigidTransform rigid = g == 0 ? roots[k] : symmetricImage(roots[k], layout.symmetries[g - 1]);
+                const Pose pose = Pose::fromRotation(rigid.rotation, rigid.position_m);
+                if (!pose.isFinite() || !scorer.inAttitudeWindow(pose)) continue;
+                const Hypothesis h = scorer.score(pose, options.seed_gate_fraction);
+                if (h.matched < needed) continue;
+                auto [it, inserted] = seeds.try_emplace(h.key(m), h);
+                if (!inserted && h.cost < it->second.cost) it->second = h;
+              }
+            }
+          }
+          ranked.clear();
+          for (auto& [key, h] : seeds)
+            if (!refined_keys.count(key)) ranked.push_back(h);
+          const std::size_t keep = std::min(options.refined_hypotheses, ranked.size());
+          std::partial_sort(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(keep), ranked.end(),
+                            [](const Hypothesis& x, const Hypothesis& y) { return x.cost < y.cost; });
+          for (std::size_t r = 0; r < keep; ++r) {
+            refined_keys[ranked[r].key(m)] = true;
+            const Hypothesis h = refineHypothesis(ranked[r]);
+            refined.push_back(h);
+            if (h.cost < best.cost) best = h;
+          }
+          if (best.conclusive(m) || settledAmidClutter(best)) return;
+        }
+  };
+  if (!from_prior && n_leds >= 4 && m >= 4) search(4);
+  // Three-LED poses, among few candidates, only when a four-LED one cannot rule them out.
+  if (!from_prior && !best.conclusive(m) && most < 4 && neededToCompete(3) == 3) search(3);
 
-  // The layout must explain most of the candidates: a few LED-like points picked out of a
-  // field of clutter fit some pose by chance.
-  if (std::isfinite(best.cost) && 2 * best.matched < m + 1) return std::vector<Correspondence>{};
+  // Most of the candidates explained, or five or more LEDs at the noise level amid the clutter.
+  if (!std::isfinite(best.cost) || (best.matched < most && !best.standsOutOfClutter())) return assignment;
 
-  std::vector<Correspondence> correspondences;
-  if (!std::isfinite(best.cost)) return correspondences;
+  // The symmetric images of the winner put the same LEDs on the same pixels: the hull, the
+  // attitude window and the prior may still prefer one; where nothing does, it is ambiguous.
+  if (!layout.symmetries.empty()) {
+    const Hypothesis found = best;
+    std::vector<Hypothesis> images{found};
+    for (const LayoutSymmetry& symmetry : layout.symmetries) {
+      const RigidTransform rigid = symmetricImage(rigidOf(found.pose), symmetry);
+      const Pose pose = Pose::fromRotation(rigid.rotation, rigid.position_m);
+      if (!pose.isFinite() || !scorer.inAttitudeWindow(pose)) continue;
+      const Hypothesis image = scorer.score(pose, options.gate_fraction);
+      if (image.matched == found.matched) images.push_back(image);
+    }
+    for (const Hypothesis& image : images)
+      if (image.cost < best.cost) best = image;
+    for (const Hypothesis& image : images) {
+      if (image.key(m) == best.key(m)) continue;
+      assignment.ambiguous = assignment.ambiguous || image.cost - best.cost < options.ambiguity_chi_square;
+      assignment.ambiguous_without_prior =
+          assignment.ambiguous_without_prior ||
+          (image.cost - image.prior_cost) - (best.cost - best.prior_cost) < options.ambiguity_chi_square;
+    }
+  }
+
+  // The runner-up: the cheapest refined hypothesis with another assignment of four or more
+  // LEDs. (Three-LED assignments always have near rivals, P3P roots and identities that differ
+  // in LEDs no one sees; the solver's three-LED gate weighs those over time.)
+  for (const Hypothesis& h : refined) {
+    if (best.matched < 4 || h.matched < 4 || !std::isfinite(h.cost) || h.key(m) == best.key(m)) continue;
+    assignment.ambiguous = assignment.ambiguous || h.cost - best.cost < options.rival_chi_square;
+    assignment.ambiguous_without_prior =
+        assignment.ambiguous_without_prior ||
+        (h.cost - h.prior_cost) - (best.cost - best.prior_cost) < options.rival_chi_square;
+  }
+
+  assignment.pose = best.pose;
   for (std::size_t i = 0; i < m; ++i) {
     if (best.led_of_detection[i] == kNoLed) continue;
     Correspondence c;
     c.led_index = static_cast<std::size_t>(best.led_of_detection[i]);
     c.pixel = pixels[i];
     c.sigma_px = options.pixel_sigma_px;
-    correspondences.push_back(c);
+    assignment.correspondences.push_back(c);
   }
-  return correspondences;
+  return assignment;
+}
+
+Result<std::vector<Correspondence>> assignLedsByLayout(const std::vector<Detection>& detections, const UuvModel& uuv,
+                                                       const CameraModel& camera, const LedAssignmentOptions& options,
+                                                       const std::optional<Pose>& prior) {
+  auto layout = analyseLayout(uuv, options.symmetry_tolerance_m, kMaxLayoutLeds);
+  if (!layout) return Status::error("LED assignment: " + layout.error());
+  auto assignment = identifyByLayout(detections, uuv, layout.value(), camera, options, prior);
+  if (!assignment) return Status::error(assignment.error());
+  return std::move(assignment->correspondences);
 }
 
 }  // namespace docksight::plugins::geometry

@@ -2,19 +2,28 @@
 // The geometry identifier's rule: which detection is which LED, by pose hypotheses checked
 // against the whole layout.
 //
-// Hypotheses: every group of three candidate detections (at most `max_candidates`, best
-// first) assigned to every ordered group of three model LEDs gives up to four P3P poses. A pose
-// outside the attitude window (roll and pitch near level, yaw within a window of nose-on) is
-// dropped. Each remaining pose predicts, for every model LED, a pixel and whether it can be
-// seen: in front of the camera, inside the image and not hidden by the hull (a capped
-// cylinder; an LED within `visibility_margin_m` of the hull's silhouette may go either way).
-// Detections are matched to the LEDs predicted visible; the hypothesis is scored by the
-// normalised misfit of the matched LEDs plus a fixed outlier cost for every detection it leaves
-// unexplained and every LED it predicts visible that has no detection, plus a soft preference
-// for a level attitude and, when given, for the prior pose. The best-scoring hypotheses are
-// refined (maximum-likelihood fit of all matched LEDs), matched again with the tight gate, and
-// the best after refinement wins. With four or more LEDs the misfit decides; with three, the
-// visibility of the unseen LEDs, the attitude window and the prior do.
+// Hypotheses: groups of three candidate detections (at most `max_candidates`, best first, and
+// at most three per LED) assigned to ordered groups of three model LEDs (one per symmetry
+// class, layout_analysis.hpp) give up to four P3P poses each, and each pose's symmetric
+// images. A pose outside the attitude window (when limits are set) is dropped. A cheap
+// screen first counts, in normalised coordinates, how many other LEDs land near a detection;
+// a pose that cannot explain enough detections is dropped before the full test. That test
+// predicts, for every model LED, a pixel and whether it can be seen: in front of the camera,
+// inside the image and not hidden by the hull (a capped cylinder; an LED within
+// `visibility_margin_m` of the hull's silhouette may go either way). Detections are matched
+// to the LEDs predicted visible; the hypothesis is scored by the normalised misfit of the
+// matched LEDs plus a fixed outlier cost for every detection it leaves unexplained and every
+// LED it predicts visible that has no detection, plus a soft preference for a level attitude
+// and, when given, for the prior pose. The best-scoring hypotheses are refined
+// (maximum-likelihood fit of all matched LEDs) and matched again with the tight gate.
+//
+// Order of the search: the prior first (while tracking, the previous or predicted pose
+// usually explains every LED at once); then the detection triples, best first, looking for
+// poses that explain four or more LEDs; only when none does, poses of three. It stops at the
+// first refined hypothesis that matches four or more LEDs and misses none it predicts
+// visible: another assignment could then only fit by a coincidence of four points, or by a
+// symmetry of the layout, which the last step tries. With three LEDs the visibility of the
+// unseen LEDs, the attitude window and the prior decide.
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -25,15 +34,21 @@
 #include "docksight/pose_solution.hpp"
 #include "docksight/status.hpp"
 #include "docksight/uuv_model.hpp"
+#include "layout_analysis.hpp"
 
 namespace docksight::plugins::geometry {
+
+// The largest layout and candidate count the rule takes.
+inline constexpr std::size_t kMaxLayoutLeds = 32;
+inline constexpr std::size_t kMaxCandidatesPerLed = 3;
 
 // Each member is a parameter of metadata.json (defaults, ranges and help are there).
 struct LedAssignmentOptions final {
   double pixel_sigma_px{};        // noise given to every correspondence
-  std::size_t max_candidates{};   // detections considered, best first
-  // Attitude window: a docking UUV is roughly level and roughly nose-on. The yaw offset is
-  // measured from the line of sight (nose pointing at the camera: yaw = 180 deg + bearing).
+  std::size_t max_candidates{};   // detections considered, best first (and at most 3 per LED)
+  // Attitude window, for vehicles known to stay roughly level and nose-on (180 deg each: no
+  // limit). The yaw offset is measured from the line of sight (nose pointing at the camera:
+  // yaw = 180 deg + bearing).
   double max_roll_deg{};
   double max_pitch_deg{};
   double max_yaw_offset_deg{};
@@ -54,13 +69,37 @@ struct LedAssignmentOptions final {
   double prior_tolerance{};
   // Hypotheses refined after the seed stage.
   std::size_t refined_hypotheses{};
+  // LED positions this close to a symmetric image count as symmetric.
+  double symmetry_tolerance_m{};
+  // A symmetric alternative whose cost is within this of the best one's fits as well.
+  double ambiguity_chi_square{};
+  // The same for any other assignment of four or more LEDs (0: never). Off by default: in the
+  // closed-loop approach such near rivals (a stray light where a tilted vehicle's nose would be)
+  // are rare and the best fit was right, while flagging them delayed the first pose.
+  double rival_chi_square{};
 };
 
-// Error for a model the rule cannot handle (fewer than three LEDs or more than eight, which
-// would make the enumeration too slow) or bad options; empty for fewer than three usable
-// detections or when no hypothesis fits the attitude window. The correspondences name the
-// detections they assign by their exact pixel, in detection order; detections taken for
-// no LED (false detections) are left out.
+struct LayoutAssignment final {
+  // The detections assigned, named by their exact pixel, in detection order; detections taken
+  // for no LED (false detections) are left out.
+  std::vector<core::Correspondence> correspondences;
+  std::optional<core::Pose> pose;  // the hypothesis' refined pose
+  // A symmetric image of the assignment fits as well, all costs counted.
+  bool ambiguous = false;
+  // The same with the prior's cost left out: true while only the prior tells the two apart.
+  bool ambiguous_without_prior = false;
+};
+
+// Error for a layout the rule cannot handle (fewer than three LEDs or more than 32, or all on
+// one line), an analysis of another layout, or bad options; no correspondences for fewer than
+// three usable detections or when no hypothesis explains most of the candidates.
+core::Result<LayoutAssignment> identifyByLayout(const std::vector<core::Detection>& detections,
+                                                const core::UuvModel& uuv, const LayoutAnalysis& layout,
+                                                const core::CameraModel& camera, const LedAssignmentOptions& options,
+                                                const std::optional<core::Pose>& prior = std::nullopt);
+
+// The correspondences of identifyByLayout, analysing the layout on each call (the identifier
+// keeps its analysis between frames).
 core::Result<std::vector<core::Correspondence>> assignLedsByLayout(
     const std::vector<core::Detection>& detections, const core::UuvModel& uuv, const core::CameraModel& camera,
     const LedAssignmentOptions& options, const std::optional<core::Pose>& prior = std::nullopt);

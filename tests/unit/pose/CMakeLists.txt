@@ -8,6 +8,8 @@ add_dependencies(tst_pose_solvers docksight_solver_watt_lsq docksight_solver_ope
 docksight_add_qtest(tst_p3p SOURCES tst_p3p.cpp pose_test_support.hpp LIBRARIES opencv_calib3d LABELS pose)
 docksight_add_qtest(tst_led_assignment SOURCES tst_led_assignment.cpp pose_test_support.hpp
   LIBRARIES docksight_geometry_identifier LABELS pose)
+docksight_add_qtest(tst_layout_symmetry SOURCES tst_layout_symmetry.cpp pose_test_support.hpp
+  LIBRARIES docksight_geometry_identifier LABELS pose)
 docksight_add_qtest(tst_pose_error_statistics SOURCES tst_pose_error_statistics.cpp pose_test_support.hpp LABELS pose)
 docksight_add_qtest(tst_pose_consistency SOURCES tst_pose_consistency.cpp pose_test_support.hpp LABELS pose)
 docksight_add_qtest(tst_model_uncertainty SOURCES tst_model_uncertainty.cpp pose_test_support.hpp LABELS pose)

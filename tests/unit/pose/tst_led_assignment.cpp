@@ -348,7 +348,7 @@ void TestLedAssignment::identifierNamesItsMethods() {
   loose.set("seed_gate_fraction", 0.01);
   QVERIFY(!identifier.setParameters(loose));
   core::ParameterSet out_of_range;
-  out_of_range.set("max_candidates", std::int64_t{9});
+  out_of_range.set("max_candidates", std::int64_t{97});
   QVERIFY(!identifier.setParameters(out_of_range));
   QVERIFY2(geometry::geometryParameterBinder().status().isOk(),
            geometry::geometryParameterBinder().status().message().c_str());

@@ -24,6 +24,17 @@ std::vector<Pose> enumerateP3P(const std::array<Eigen::Vector2d, 3>& normalised,
 std::size_t enumerateP3P(const std::array<Eigen::Vector2d, 3>& normalised, const std::array<Eigen::Vector3d, 3>& body_m,
                          std::array<Pose, 4>& out);
 
+// A body-to-camera transform as a matrix: camera point = rotation * body point + position_m.
+struct RigidTransform final {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+};
+
+// The same solutions before their conversion to Euler angles, for hypothesis searches that
+// test thousands of them and convert only the few that survive.
+std::size_t enumerateP3P(const std::array<Eigen::Vector2d, 3>& normalised, const std::array<Eigen::Vector3d, 3>& body_m,
+                         std::array<RigidTransform, 4>& out);
+
 // A scale-free distance between poses: the angle of the relative rotation (rad) plus the
 // position difference as a fraction of the reference's range.
 double poseDistance(const Pose& a, const Pose& reference);
