@@ -25,6 +25,7 @@ add_library(docksight_core SHARED
   src/docking/docking_envelope.cpp
   src/docking/manual_run_summary.cpp
   src/docking/pilot_commands.cpp
+  src/identification/flash_codes.cpp
   src/io/csv.cpp
   src/io/json_file.cpp
   src/io/model_files.cpp

@@ -1,0 +1,2 @@
+# Unit tests of the identification area.
+docksight_add_qtest(tst_flash_codes SOURCES tst_flash_codes.cpp LABELS identification)
