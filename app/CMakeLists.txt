@@ -19,6 +19,7 @@ add_executable(docksight-cli
   cli/command_eval.cpp
   cli/command_record.cpp
   cli/command_compare.cpp
+  cli/command_codes.cpp
   cli/command_listen.cpp
   cli/command_calibrate.cpp
   cli/calibration_report.cpp

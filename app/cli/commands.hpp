@@ -14,6 +14,7 @@ int runCompareCommand(const QStringList& arguments);
 int runListenCommand(const QStringList& arguments);
 int runCalibrateCommand(const QStringList& arguments);
 int runStudyCommand(const QStringList& arguments);
+int runCodesCommand(const QStringList& arguments);
 // calibrate --checkerboard DIR ...: the in-water checkerboard fit (command_calibrate_checkerboard.cpp);
 // calibrate forwards to it when its arguments hold --checkerboard.
 int runCheckerboardCalibrationCommand(const QStringList& arguments);

@@ -23,6 +23,7 @@ const std::map<QString, Command>& commands() {
       {"eval", {docksight::cli::runEvalCommand, "compare the pipeline's poses with a sequence's ground truth"}},
       {"record", {docksight::cli::runRecordCommand, "run the pipeline on a source and record frames and results"}},
       {"compare", {docksight::cli::runCompareCommand, "compare two results CSVs frame by frame"}},
+      {"codes", {docksight::cli::runCodesCommand, "design flash codes for the LEDs of a flashing vehicle"}},
       {"listen", {docksight::cli::runListenCommand, "receive and print the pose datagrams of a udp output"}},
       {"study", {docksight::cli::runStudyCommand,
                  "docking studies: many closed-loop simulator runs and the tracker's error model (--merge)"}},

@@ -115,3 +115,6 @@ add_dependencies(tst_study_slurm_submit docksight-cli)
 docksight_add_qtest(tst_cli_rig SOURCES tst_cli_rig.cpp TIMEOUT 300)
 add_dependencies(tst_cli_rig docksight-cli docksight_detector_threshold docksight_detector_gradient
   docksight_identifier_geometry docksight_solver_watt_lsq docksight_source_sequence)
+# docksight-cli codes: the printed flash code set, its JSON file and the refusals.
+docksight_add_qtest(tst_cli_codes SOURCES tst_cli_codes.cpp LABELS identification)
+add_dependencies(tst_cli_codes docksight-cli)
