@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "docksight/identification/flash_codes.hpp"
+#include "docksight/io/model_files.hpp"
 #include "docksight/uuv_model.hpp"
 
 using namespace docksight::core;
@@ -406,6 +407,15 @@ class TestFlashCodes final : public QObject {
     QCOMPARE(with_gap.value()->led, std::size_t{0});
     QCOMPARE(with_gap.value()->phase, std::size_t{3});
     QVERIFY(!with_gap.value()->ambiguous);
+  }
+
+  void flashingVehicleCarriesTheDesignedCodes() {
+    auto uuv = loadUuvModel(DOCKSIGHT_RESOURCE_DIR "/models/iver2-5led-flashing.json");
+    QVERIFY2(uuv.isOk(), uuv.error().c_str());
+    auto set = designCodeSet(options(5, 12, 0.5, 2));
+    QVERIFY(set.isOk());
+    QCOMPARE(uuv->leds.size(), set->codes.size());
+    for (std::size_t i = 0; i < set->codes.size(); ++i) QCOMPARE(uuv->leds[i].flash_code, set->codes[i]);
   }
 
   void matchRefusesMalformedInput() {
