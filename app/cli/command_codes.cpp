@@ -69,7 +69,7 @@ int runCodesCommand(const QStringList& arguments) {
       "enough and never dark too long, the codes as unlike as possible under every shift.\n"
       "  docksight-cli codes --leds N --bits L [--min-on-fraction F] [--max-off-run R] [--json FILE]");
   parser.addHelpOption();
-  parser.addOption({"leds", "How many LEDs (codes), at least 2.", "n"});
+  parser.addOption({"leds", "How many LEDs (codes), 2 to 64.", "n"});
   parser.addOption({"bits", "Bits per code, one per frame (2 to 24).", "l"});
   parser.addOption({"min-on-fraction", "Each LED lit in at least this fraction of frames (0 to 1).", "f", "0.5"});
   parser.addOption({"max-off-run", "Each LED dark for at most this many frames in a row.", "r", "2"});
@@ -84,7 +84,7 @@ int runCodesCommand(const QStringList& arguments) {
     return 2;
   }
   core::CodeSetOptions options;
-  auto leds = countOption(parser, "leds", 2, 1'000'000);
+  auto leds = countOption(parser, "leds", 2, core::kMaxFlashCodeLeds);
   auto bits = countOption(parser, "bits", 2, core::kMaxFlashCodeBits);
   auto off_run = countOption(parser, "max-off-run", 0, 1'000'000);
   for (const auto* parsed : {&leds, &bits, &off_run})

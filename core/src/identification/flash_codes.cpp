@@ -235,6 +235,9 @@ std::size_t smallestSelfDistance(const Necklaces& necklaces, const std::vector<s
 
 Status checkOptions(const CodeSetOptions& options) {
   if (options.leds < 2) return Status::error("a flash code set tells LEDs apart: give at least 2 LEDs");
+  if (options.leds > kMaxFlashCodeLeds)
+    return Status::error("at most " + std::to_string(kMaxFlashCodeLeds) + " LEDs (asked for " +
+                         std::to_string(options.leds) + ")");
   if (options.bits < 2 || options.bits > kMaxFlashCodeBits)
     return Status::error("flash codes must have 2 to " + std::to_string(kMaxFlashCodeBits) + " bits (asked for " +
                          std::to_string(options.bits) + ")");
@@ -318,9 +321,8 @@ Result<CodeSet> designCodeSet(const CodeSetOptions& options) {
   const Necklaces necklaces = admissibleNecklaces(options);
   const std::size_t available = necklaces.words.size();
   if (available < options.leds)
-    return Status::error("only " + std::to_string(available) + " aperiodic necklace" + (available == 1 ? "" : "s") +
-                         " of " +
-                         std::to_string(options.bits) + " bits are lit at least " +
+    return Status::error("of the aperiodic necklaces of " + std::to_string(options.bits) + " bits only " +
+                         std::to_string(available) + (available == 1 ? " is" : " are") + " lit at least " +
                          shortNumber(options.min_on_fraction) + " of the time and dark for at most " +
                          std::to_string(options.max_off_run) + " frames in a row: too few for " +
                          std::to_string(options.leds) + " LEDs (use more bits or looser limits)");

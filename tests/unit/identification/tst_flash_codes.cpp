@@ -288,6 +288,7 @@ class TestFlashCodes final : public QObject {
     QTest::addColumn<int>("max_off");
     QTest::addColumn<QString>("message");
     QTest::newRow("one LED") << 1 << 8 << 0.5 << 2 << "at least 2 LEDs";
+    QTest::newRow("too many LEDs") << 65 << 16 << 0.5 << 2 << "at most 64 LEDs";
     QTest::newRow("one bit") << 5 << 1 << 0.5 << 2 << "2 to 24 bits";
     QTest::newRow("too long") << 5 << 25 << 0.5 << 2 << "2 to 24 bits";
     QTest::newRow("fraction above 1") << 5 << 8 << 1.5 << 2 << "from 0 to 1";

@@ -17,6 +17,9 @@ namespace docksight::core {
 
 // The longest code designCodeSet accepts: the search runs over every necklace of L bits.
 inline constexpr std::size_t kMaxFlashCodeBits = 24;
+// The most LEDs it designs for: a vehicle or a dock carries a handful, and the search and the
+// figures grow with the square of the count.
+inline constexpr std::size_t kMaxFlashCodeLeds = 64;
 
 // The smallest Hamming distance between `a` and any cyclic shift of `b` (0 when b is a shift of
 // a): how unlike each other two LEDs look whatever their phases. Both codes must be non-empty,
@@ -60,8 +63,8 @@ struct CodeSet final {
 // min_distance, min_self_distance. Deterministic: the same options always give the same set.
 // The search is exact over necklaces (one code per rotation class) and bounded by a fixed
 // amount of work; when the bound is reached the best set found is returned with
-// proven_optimal false. Refuses bits outside 2..kMaxFlashCodeBits, fewer than two LEDs, and
-// more LEDs than there are admissible necklaces.
+// proven_optimal false. Refuses bits outside 2..kMaxFlashCodeBits, LEDs outside
+// 2..kMaxFlashCodeLeds, and more LEDs than there are admissible necklaces.
 Result<CodeSet> designCodeSet(const CodeSetOptions& options);
 
 // The figures of CodeSet for a given set of codes (equal lengths, '0'/'1', at least two).
