@@ -435,8 +435,13 @@ Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detectio
         }
   };
   if (!from_prior && n_leds >= 4 && m >= 4) search(4);
-  // Three-LED poses, among few candidates, only when a four-LED one cannot rule them out.
-  if (!from_prior && !best.conclusive(m) && most < 4 && neededToCompete(3) == 3) search(3);
+  // Three-LED poses, when the best so far could lose to one: it costs more than the least a
+  // three-LED pose can (an outlier for each other candidate), having missed an LED or fitted
+  // badly. Among many candidates a three-LED winner is refused below, so that such a doubtful
+  // four-LED pose gives no identification rather than a wrong one.
+  if (!from_prior && !best.conclusive(m) &&
+      !(best.cost <= outlier_cost * static_cast<double>(m - 3)))
+    search(3);
 
   // Most of the candidates explained, or five or more LEDs at the noise level amid the clutter.
   if (!std::isfinite(best.cost) || (best.matched < most && !best.standsOutOfClutter())) return assignment;
