@@ -263,17 +263,20 @@ void TestLayoutSymmetry::ambiguityLastsThroughTheLock() {
   parameters.set("max_yaw_offset_deg", options.max_yaw_offset_deg);
   parameters.set("attitude_sigma_deg", options.attitude_sigma_deg);
   QVERIFY(identifier.setParameters(parameters).isOk());
-  std::optional<core::Pose> prior;
-  for (int frame = 0; frame < 3; ++frame) {
-    const core::Pose truth = makePose(6.0 - 0.1 * frame, 3.0, -2.0, 20.0 + frame, 6.0, 172.0);
-    const View view = makeView(camera, uuv, truth, test::firstLeds(uuv.leds.size()), 0, 5, false);
+  // Every LED of the ring seen at `truth`, identified with the given prior.
+  const auto identifyRing = [&](const View& view, const std::optional<core::Pose>& prior) {
     core::IdentifierInput input;
     input.detections = &view.detections;
     input.uuv = &uuv;
     input.camera = &camera;
     input.candidates = test::firstLeds(view.detections.size());
-    input.prior_pose = frame == 0 ? std::nullopt : std::optional<core::Pose>(truth);
-    const auto identities = identifier.identify(input);
+    input.prior_pose = prior;
+    return identifier.identify(input);
+  };
+  for (int frame = 0; frame < 3; ++frame) {
+    const core::Pose truth = makePose(6.0 - 0.1 * frame, 3.0, -2.0, 20.0 + frame, 6.0, 172.0);
+    const View view = makeView(camera, uuv, truth, test::firstLeds(uuv.leds.size()), 0, 5, false);
+    const auto identities = identifyRing(view, frame == 0 ? std::nullopt : std::optional<core::Pose>(truth));
     QVERIFY(identities.isOk());
     QCOMPARE(identities->size(), uuv.leds.size());
     for (const auto& identity : identities.value()) QVERIFY2(identity.ambiguous, qPrintable(QString::number(frame)));
@@ -282,13 +285,7 @@ void TestLayoutSymmetry::ambiguityLastsThroughTheLock() {
   identifier.reset();
   const core::Pose truth = makePose(5.5, 3.0, -2.0, 23.0, 6.0, 172.0);
   const View view = makeView(camera, uuv, truth, test::firstLeds(uuv.leds.size()), 0, 5, false);
-  core::IdentifierInput input;
-  input.detections = &view.detections;
-  input.uuv = &uuv;
-  input.camera = &camera;
-  input.candidates = test::firstLeds(view.detections.size());
-  input.prior_pose = truth;
-  const auto identities = identifier.identify(input);
+  const auto identities = identifyRing(view, truth);
   QVERIFY(identities.isOk());
   QCOMPARE(identities->size(), uuv.leds.size());
   for (const auto& identity : identities.value()) {
