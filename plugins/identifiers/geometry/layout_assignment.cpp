@@ -298,8 +298,8 @@ Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detectio
   LayoutAssignment assignment;
   if (m < 3) return assignment;
   // The layout must explain most of the candidates (a few LED-like points picked out of a
-  // field of clutter fit some pose by chance), unless it explains four or more LEDs and
-  // misses none it predicts visible: a coincidence of that many points is no chance fit.
+  // field of clutter fit some pose by chance), unless it explains five or more LEDs at the
+  // noise level and misses none it predicts visible (Hypothesis::standsOutOfClutter).
   const std::size_t most = std::max<std::size_t>(3, m / 2 + 1);
 
   HypothesisScorer scorer(uuv, camera, options, pixels, prior);
@@ -356,8 +356,9 @@ Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detectio
   std::array<RigidTransform, 4> roots;
   const double outlier_cost = options.gate_sigma * options.gate_sigma;
   // A winner that fits at the noise level but leaves detections over is final only when no
-  // single substitution does as well: one leftover detection taken for one of its LEDs, the
-  // pose refitted (a reflection where a tilted vehicle's nose would be is such a competitor).
+  // single substitution comes within the ambiguity margin of it: one leftover detection taken
+  // for one of its LEDs, the pose refitted (a reflection where a tilted vehicle's nose would be
+  // is such a competitor).
   // Competitors that differ in two or more detections would need that many coincidences.
   std::uint64_t checked_key = 0;
   bool checked = false;
@@ -446,6 +447,13 @@ Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detectio
   // Most of the candidates explained, or five or more LEDs at the noise level amid the clutter.
   if (!std::isfinite(best.cost) || (best.matched < most && !best.standsOutOfClutter())) return assignment;
 
+  // Another assignment costing within `margin` of the winner makes the identification
+  // ambiguous; the same with the prior's cost left out, ambiguous without the prior.
+  const auto flagIfAsGood = [&](const Hypothesis& other, double margin) {
+    assignment.ambiguous = assignment.ambiguous || other.cost - best.cost < margin;
+    assignment.ambiguous_without_prior = assignment.ambiguous_without_prior ||
+                                         (other.cost - other.prior_cost) - (best.cost - best.prior_cost) < margin;
+  };
   // The symmetric images of the winner put the same LEDs on the same pixels: the hull, the
   // attitude window and the prior may still prefer one; where nothing does, it is ambiguous.
   if (!layout.symmetries.empty()) {
@@ -460,13 +468,8 @@ Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detectio
     }
     for (const Hypothesis& image : images)
       if (image.cost < best.cost) best = image;
-    for (const Hypothesis& image : images) {
-      if (image.key(m) == best.key(m)) continue;
-      assignment.ambiguous = assignment.ambiguous || image.cost - best.cost < options.ambiguity_chi_square;
-      assignment.ambiguous_without_prior =
-          assignment.ambiguous_without_prior ||
-          (image.cost - image.prior_cost) - (best.cost - best.prior_cost) < options.ambiguity_chi_square;
-    }
+    for (const Hypothesis& image : images)
+      if (image.key(m) != best.key(m)) flagIfAsGood(image, options.ambiguity_chi_square);
   }
 
   // The runner-up: the cheapest refined hypothesis with another assignment of four or more
@@ -474,10 +477,7 @@ Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detectio
   // in LEDs no one sees; the solver's three-LED gate weighs those over time.)
   for (const Hypothesis& h : refined) {
     if (best.matched < 4 || h.matched < 4 || !std::isfinite(h.cost) || h.key(m) == best.key(m)) continue;
-    assignment.ambiguous = assignment.ambiguous || h.cost - best.cost < options.rival_chi_square;
-    assignment.ambiguous_without_prior =
-        assignment.ambiguous_without_prior ||
-        (h.cost - h.prior_cost) - (best.cost - best.prior_cost) < options.rival_chi_square;
+    flagIfAsGood(h, options.rival_chi_square);
   }
 
   assignment.pose = best.pose;
