@@ -47,6 +47,8 @@ if(DOCKSIGHT_PLUGIN_ARAVIS)
   docksight_add_qtest(tst_record_aravis SOURCES tst_record_aravis.cpp TIMEOUT 300)
   add_dependencies(tst_record_aravis docksight-cli docksight_source_aravis docksight_detector_threshold
     docksight_detector_gradient docksight_identifier_geometry docksight_solver_watt_lsq)
+  # The exposure each frame is labelled with, around exposure changes.
+  docksight_add_qtest(tst_exposure_timeline SOURCES tst_exposure_timeline.cpp LIBRARIES docksight_aravis_exposure)
   # The source's pixel conversion on synthetic Bayer mosaics.
   docksight_add_qtest(tst_aravis_image SOURCES tst_aravis_image.cpp LIBRARIES docksight_aravis_image)
   # Camera loss: arv-fake-gv-camera-0.8 started, killed by its PID and restarted by the test.

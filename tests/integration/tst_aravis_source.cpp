@@ -1,10 +1,14 @@
 // The aravis source against Aravis's fake GigE Vision camera on 127.0.0.1, run in this process:
 // frames arrive with the camera's size and format (Bayer demosaiced to BGR), exposure and gain
 // commands are applied and read back, the GigE packet size is negotiated or fixed, the
-// lifecycle can be repeated, and errors end with Aravis's own message.
+// lifecycle can be repeated, and errors end with Aravis's own message. Frames exposed before an
+// exposure change (queued, on the wire) are labelled with the exposure they were taken at.
 #include <arv.h>
 
 #include <QtTest>
+
+#include <chrono>
+#include <thread>
 
 #include "docksight/plugin_registry.hpp"
 
@@ -18,6 +22,7 @@ class TestAravisSource final : public QObject {
   void cleanupTestCase();
   void grabsFramesFromTheFakeCamera();
   void exposureAndGainAreReadBack();
+  void framesCarryTheExposureTheyWereTakenAt();
   void missingCameraIsAClearError();
   void bayerFramesAreDemosaicedToBgr();
   void packetSizeIsNegotiatedOrFixed();
@@ -102,6 +107,69 @@ void TestAravisSource::exposureAndGainAreReadBack() {
   QVERIFY(frame);
   QCOMPARE(frame.value()->exposure_us, source->exposureUs());
   source->close();
+}
+
+namespace {
+// The fake camera writes the exposure it takes each frame at into the frame's first four pixels.
+void stampExposure(ArvBuffer* buffer, void*, guint32 exposure_us, guint32, ArvPixelFormat format) {
+  if (format != ARV_PIXEL_FORMAT_MONO_8) return;
+  size_t size = 0;
+  auto* data = static_cast<std::uint8_t*>(const_cast<void*>(arv_buffer_get_data(buffer, &size)));
+  if (!data || (size != 0 && size < 4)) return;
+  for (int i = 0; i < 4; ++i) data[i] = static_cast<std::uint8_t>(exposure_us >> (8 * i));
+}
+
+std::uint32_t stampedExposure(const Frame& frame) {
+  std::uint32_t exposure_us = 0;
+  for (int i = 0; i < 4; ++i) exposure_us |= static_cast<std::uint32_t>(frame.image.data[i]) << (8 * i);
+  return exposure_us;
+}
+}  // namespace
+
+void TestAravisSource::framesCarryTheExposureTheyWereTakenAt() {
+  ArvFakeCamera* camera = arv_gv_fake_camera_get_fake_camera(fake_);
+  arv_fake_camera_set_fill_pattern(camera, &stampExposure, nullptr);
+  auto source = openSource("127.0.0.1", [] {
+    ParameterSet extra;
+    extra.set("exposure_us", 1000.0);
+    extra.set("frame_rate_hz", 25.0);
+    return extra;
+  }());
+  QVERIFY(source);
+  QVERIFY(source->open());
+  QVERIFY(source->start());
+  double previous_us = source->exposureUs();
+  int conservative = 0;
+  for (const double next_us : {2000.0, 3000.0, 1500.0, 4000.0}) {
+    // A slow consumer: frames pile up in the stream while the exposure changes.
+    std::this_thread::sleep_for(std::chrono::milliseconds(150));
+    QVERIFY(source->setExposure(next_us));
+    const double commanded_us = source->exposureUs();
+    int old_labels = 0;
+    for (int i = 0; i < 8; ++i) {
+      auto frame = source->grab();
+      QVERIFY2(frame, frame.isOk() ? "" : frame.error().c_str());
+      const double taken_us = stampedExposure(*frame.value());
+      const double label_us = frame.value()->exposure_us;
+      if (std::abs(label_us - taken_us) <= 1.0) {
+        if (std::abs(label_us - previous_us) <= 1.0) ++old_labels;
+        continue;
+      }
+      // The only mislabel allowed is the safe one: taken at the new exposure just after the
+      // change but still labelled with the old one.
+      QVERIFY2(std::abs(label_us - previous_us) <= 1.0 && std::abs(taken_us - commanded_us) <= 1.0,
+               qPrintable(QStringLiteral("frame %1 after the change to %2 us taken at %3 us, labelled %4 us")
+                              .arg(i).arg(commanded_us).arg(taken_us).arg(label_us)));
+      ++conservative;
+      ++old_labels;
+    }
+    QVERIFY2(old_labels < 8, "the new exposure never reached the frames' labels");
+    previous_us = commanded_us;
+  }
+  // At most a frame or two per change is labelled late.
+  QVERIFY2(conservative <= 8, qPrintable(QStringLiteral("%1 frames labelled late").arg(conservative)));
+  source->close();
+  arv_fake_camera_set_fill_pattern(camera, nullptr, nullptr);
 }
 
 void TestAravisSource::missingCameraIsAClearError() {

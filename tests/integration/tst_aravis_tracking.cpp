@@ -13,6 +13,7 @@
 #include <QTemporaryDir>
 
 #include <cstring>
+#include <deque>
 #include <opencv2/core.hpp>
 #include <mutex>
 #include <numbers>
@@ -31,6 +32,7 @@ constexpr const char* kAddress = "127.0.0.1";
 // Bounds, not speed assertions: generous for a loaded 2-core machine.
 constexpr qint64 kTrackingBoundMs = 120000;
 constexpr qint64 kLostBoundMs = 60000;
+constexpr std::size_t kReportedEvents = 12;
 
 // What the fake camera's sensor sees: the UUV 7 m off, nose on, in dark water.
 class UuvScene final {
@@ -86,7 +88,8 @@ class TestAravisTracking final : public QObject {
  private:
   bool startCamera();
   void stopCamera() { g_clear_object(&fake_); }
-  // Steps the pipeline until `done` or the bound; false on timeout or a failed step.
+  // Steps the pipeline until `done` or the bound; false on timeout or a failed step, with the
+  // last events (timed from the call) in `last_events`.
   bool stepUntil(Pipeline& pipeline, qint64 bound_ms, const std::function<bool(const FrameResult&)>& done,
                  std::string& last_events);
 
@@ -124,15 +127,26 @@ bool TestAravisTracking::stepUntil(Pipeline& pipeline, qint64 bound_ms,
                                    const std::function<bool(const FrameResult&)>& done, std::string& last_events) {
   QElapsedTimer timer;
   timer.start();
+  std::deque<std::string> history;
+  const auto report = [&] {
+    last_events.clear();
+    for (const auto& line : history) last_events += "\n  " + line;
+  };
   while (timer.elapsed() < bound_ms) {
     auto result = pipeline.step();
     if (!result) {
-      last_events = result.error();
+      history.push_back(result.error());
+      report();
       return false;
     }
-    for (const auto& event : result->events) last_events = event;
+    for (const auto& event : result->events) {
+      // The last few events, timed, are what a failure reports.
+      history.push_back(QString::asprintf("%.2f s: ", timer.elapsed() * 1e-3).toStdString() + event);
+      if (history.size() > kReportedEvents) history.pop_front();
+    }
     if (done(result.value())) return true;
   }
+  report();
   return false;
 }
 

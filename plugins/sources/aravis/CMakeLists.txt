@@ -8,7 +8,13 @@ target_link_libraries(docksight_aravis_image PUBLIC docksight::core PkgConfig::A
 set_target_properties(docksight_aravis_image PROPERTIES POSITION_INDEPENDENT_CODE ON)
 docksight_set_warnings(docksight_aravis_image)
 
+# Which exposure each frame was taken at: a static library so that tests link it.
+add_library(docksight_aravis_exposure STATIC exposure_timeline.cpp exposure_timeline.hpp)
+target_include_directories(docksight_aravis_exposure PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(docksight_aravis_exposure PROPERTIES POSITION_INDEPENDENT_CODE ON)
+docksight_set_warnings(docksight_aravis_exposure)
+
 docksight_add_plugin(docksight_source_aravis METADATA metadata.json
   NAMESPACE docksight::plugins::aravis
   SOURCES aravis_plugin.cpp aravis_source.cpp aravis_source.hpp
-  LIBRARIES docksight_aravis_image PkgConfig::ARAVIS)
+  LIBRARIES docksight_aravis_image docksight_aravis_exposure PkgConfig::ARAVIS)

@@ -216,6 +216,8 @@ Status AravisSource::startStream() {
     g_clear_object(&stream_);
     return Status::error(takeError(error, "camera '" + device_id_ + "': cannot start acquisition"));
   }
+  const double rate_hz = capabilities_.frame_rate_hz;
+  exposure_timeline_.reset(exposure_us_, rate_hz > 0.0 ? static_cast<std::int64_t>(1e9 / rate_hz) : 0);
   return Status::ok();
 }
 
@@ -393,7 +395,9 @@ core::Result<core::FramePtr> AravisSource::grab() {
     frame->significant_bits = decoded->significant_bits;
     frame->sequence = frames_++;
     frame->timestamp_ns = system_ns ? static_cast<std::int64_t>(system_ns) : steadyNowNs();
-    frame->exposure_us = exposure_us_;
+    // Aravis stamps a frame with the host's wall clock when its first packet arrives.
+    frame->exposure_us = exposure_timeline_.exposureForFrame(
+        system_ns ? static_cast<std::int64_t>(system_ns) : g_get_real_time() * 1000);
     frame->gain_db = gain_db_;
     frame->camera_id = device_id_;
     ++health_.frames;
@@ -418,12 +422,14 @@ Status AravisSource::setExposure(double exposure_us) {
     return Status::ok();
   }
   GError* error = nullptr;
+  const std::int64_t written_ns = g_get_real_time() * 1000;  // the clock of the frames' arrival
   arv_camera_set_exposure_time(camera_, clamped, &error);
   if (error) return Status::error(takeError(error, "camera '" + device_id_ + "' refused exposure"));
   // Read back: cameras quantise exposure to their line time.
   const double applied = arv_camera_get_exposure_time(camera_, &error);
   if (error) return Status::error(takeError(error, "camera '" + device_id_ + "': cannot read exposure back"));
   exposure_us_ = applied;
+  exposure_timeline_.noteChange(written_ns, applied);
   return Status::ok();
 }
 

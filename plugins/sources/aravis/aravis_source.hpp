@@ -16,6 +16,7 @@
 #include <string>
 #include <thread>
 
+#include "exposure_timeline.hpp"
 #include "docksight/interfaces/frame_source.hpp"
 #include "docksight/parameter_binding.hpp"
 
@@ -95,6 +96,7 @@ class AravisSource final : public core::FrameSource {
   core::SourceCapabilities capabilities_;
   core::CameraModel camera_model_;
   double exposure_us_ = 0.0;  // applied, or requested while disconnected: applied on reconnection
+  ExposureTimeline exposure_timeline_;  // the exposure each delivered frame was taken at
   double gain_db_ = 0.0;
   std::uint64_t frames_ = 0;
   std::string device_id_;
