@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <tuple>
 
 #include <QCommandLineParser>
 
@@ -75,6 +76,12 @@ int runSimulateCommand(const QStringList& arguments) {
                     "Configuration whose tracker sets the exposure (default: the default configuration).", "file"});
   parser.addOption({"gain-db", "Gain in dB (default 0).", "db", "0"});
   parser.addOption({"depth-m", "Camera depth in metres (default: the scenario's own).", "m"});
+  parser.addOption({"distractors",
+                    "Stray lights in view, 0-50: other lamps (a third to three times as intense as an LED) and, every "
+                    "other one, a dimmer, broader reflection, each drifting its own way 2-15 m in front of the camera "
+                    "(default 0; placed by --seed).",
+                    "n", "0"});
+  parser.addOption({"fish", "Fish or jellyfish drifting through the view, 0-1000 (default 0; placed by --seed).", "n", "0"});
   parser.addOption({"camera", "camera.json (default: the default configuration's default_models.camera).", "file"});
   parser.addOption({"uuv", "uuv.json (default: the default configuration's default_models.uuv).", "file"});
   parser.addOption({"error-budget",
@@ -161,6 +168,15 @@ int runSimulateCommand(const QStringList& arguments) {
     options.exposure_schedule = std::move(schedule).value();
   }
   if (parser.isSet("depth-m")) options.scenario_options.depth_m = depth_m;
+  for (const auto& [name, count, most] : {std::tuple{"distractors", &options.scenario_options.stray_light_count, 50},
+                                          std::tuple{"fish", &options.scenario_options.distractor_count, 1000}}) {
+    *count = parser.value(name).toInt(&ok);
+    if (!ok || *count < 0 || *count > most) {
+      std::fprintf(stderr, "simulate: --%s must be a whole number from 0 to %d, not '%s'\n", name, most,
+                   qPrintable(parser.value(name)));
+      return 2;
+    }
+  }
   if (parser.isSet("clutter-structures")) options.scenario_options.clutter_structures = true;
   if (!parseImageEffectsOptions(parser, options.image_effects)) return 2;
   if (parser.isSet("rig")) {

@@ -36,6 +36,7 @@ class TestCli final : public QObject {
   void simulateWritesASequence();
   void simulateWithAnErrorBudget();
   void simulateTakesImageEffects();
+  void simulateAddsStrayLightsAndFish();
   void simulateRefusesBadImageEffects_data();
   void simulateRefusesBadImageEffects();
   void evalScoresASequence();
@@ -183,6 +184,24 @@ void TestCli::simulateTakesImageEffects() {
                    cv::NORM_INF) > 0.0);
 }
 
+void TestCli::simulateAddsStrayLightsAndFish() {
+  const auto bytes = [](const QString& path) {
+    QFile file(path);
+    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+  };
+  const QStringList common{"simulate", "--scenario", "static", "--frames", "2", "--seed", "5", "--exposure-us", "20000"};
+  const QString plain = work_.filePath("lights-none"), lit = work_.filePath("lights-four");
+  const Run a = runCli(common + QStringList{"--out", plain});
+  const Run b = runCli(common + QStringList{"--out", lit, "--distractors", "4", "--fish", "3"});
+  QVERIFY2(a.exit_code == 0 && b.exit_code == 0, b.err.constData());
+  // The UUV is where it was; the frames carry the lights.
+  QCOMPARE(bytes(lit + "/truth.csv"), bytes(plain + "/truth.csv"));
+  const cv::Mat without = cv::imread((plain + "/frames/000000.png").toStdString(), cv::IMREAD_UNCHANGED);
+  const cv::Mat with = cv::imread((lit + "/frames/000000.png").toStdString(), cv::IMREAD_UNCHANGED);
+  QVERIFY(!without.empty() && with.size() == without.size());
+  QVERIFY(cv::countNonZero(cv::abs(with - without) > 20) > 4);
+}
+
 void TestCli::simulateRefusesBadImageEffects_data() {
   QTest::addColumn<QStringList>("options");
   QTest::addColumn<QString>("reason");
@@ -193,6 +212,9 @@ void TestCli::simulateRefusesBadImageEffects_data() {
   QTest::newRow("hot pixels nan") << QStringList{"--hot-pixels", "nan"} << "--hot-pixels needs";
   QTest::newRow("growth abc") << QStringList{"--edge-psf-growth", "abc"} << "--edge-psf-growth needs a number";
   QTest::newRow("camera seed -3") << QStringList{"--camera-seed", "-3"} << "--camera-seed needs a non-negative integer";
+  QTest::newRow("51 distractors") << QStringList{"--distractors", "51"} << "--distractors must be a whole number from 0 to 50";
+  QTest::newRow("distractors abc") << QStringList{"--distractors", "abc"} << "--distractors must be a whole number";
+  QTest::newRow("fish -1") << QStringList{"--fish", "-1"} << "--fish must be a whole number from 0 to 1000";
 }
 
 void TestCli::simulateRefusesBadImageEffects() {

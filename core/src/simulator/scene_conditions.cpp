@@ -18,6 +18,13 @@ Distractor Distractor::inImage(const Eigen::Vector2d& position_px, double radius
   return distractor;
 }
 
+Distractor Distractor::lamp(const Eigen::Vector3d& position_m, double radius_m, double intensity_cd,
+                            const Eigen::Vector3d& velocity_m_per_s) {
+  Distractor distractor = inWater(position_m, radius_m, 0.0, velocity_m_per_s);
+  distractor.intensity_cd = intensity_cd;
+  return distractor;
+}
+
 Distractor Distractor::inWater(const Eigen::Vector3d& position_m, double radius_m, double radiance_nit,
                                const Eigen::Vector3d& velocity_m_per_s) {
   Distractor distractor;
@@ -89,6 +96,8 @@ std::optional<std::string> SceneConditions::validate(std::size_t led_count) cons
     const Distractor& d = distractors[i];
     const std::string which = "distractor " + std::to_string(i) + ": ";
     if (!finiteIn(d.radiance_nit, 0.0, 1e9)) return which + "radiance_nit must be between 0 and 1e9";
+    if (!finiteIn(d.intensity_cd, 0.0, 1e6)) return which + "intensity_cd must be between 0 and 1e6";
+    if (d.intensity_cd > 0.0 && d.space != DistractorSpace::World) return which + "a lamp (intensity_cd) must be in the water";
     if (d.space == DistractorSpace::Image) {
       if (!d.position_px.allFinite() || !d.velocity_px_per_s.allFinite()) return which + "position/velocity must be finite";
       if (!finiteIn(d.radius_px, 0.1, 1e4)) return which + "radius_px must be between 0.1 and 10000";

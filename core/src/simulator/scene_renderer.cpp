@@ -180,6 +180,29 @@ struct SceneRenderer::Impl final {
     return light;
   }
 
+  // A stray lamp (Distractor::intensity_cd) at scenario time `t_s`: white light through the same
+  // optics and water as an LED's, so that in turbid water it glows as an LED does.
+  void drawLamp(const Distractor& lamp, const SceneConditions& conditions, double t_s, double exposure_s) {
+    const Eigen::Vector3d where = lamp.position_m + t_s * lamp.velocity_m_per_s;
+    const auto pixel = camera.project(where);
+    const double range_m = where.norm();
+    if (!pixel || !(range_m > 0.0)) return;
+    double intensity = lamp.intensity_cd;
+    double attenuation_per_m = conditions.attenuation_per_m * colourAttenuationFactor(LedColour::White);
+    if (channel >= 0) {
+      const auto k = static_cast<std::size_t>(channel);
+      intensity *= ledChannelShare(LedColour::White)[k] * kColourFilterResponse[k];
+      attenuation_per_m = channelAttenuation_per_m(conditions)[k];
+    }
+    const double rate = pointSourceRate_e_per_s(intensity / (range_m * range_m));
+    const PointSourceLight water = pointSourceTransmission(attenuation_per_m, range_m);
+    const double direct_e = rate * water.direct_fraction * exposure_s;
+    const double core_sigma_px = std::hypot(kOpticsBlurSigma_px * edgeBlurFactor(*pixel), camera.fx_px * lamp.radius_m / range_m);
+    addIntegratedGaussian(*target, *pixel, core_sigma_px, direct_e * (1.0 - kLensScatterFraction));
+    addMoffat(*target, *pixel, kLensScatterGamma_px, direct_e * kLensScatterFraction);
+    addMoffat(*target, *pixel, std::max(1.0, camera.fx_px * water.glow_halfwidth_rad), rate * water.glow_fraction * exposure_s);
+  }
+
   // How much wider the lens blur is at `pixel` than on the axis (ImageEffects::edge_psf_growth).
   double edgeBlurFactor(const Eigen::Vector2d& pixel) const {
     if (!(effects.edge_psf_growth > 0.0)) return 1.0;
@@ -465,6 +488,10 @@ Result<Frame> SceneRenderer::render(const RenderRequest& request) {
     }
 
     for (const Distractor& distractor : conditions.distractors) {
+      if (distractor.intensity_cd > 0.0) {
+        impl_->drawLamp(distractor, conditions, t_s, exposure_s);
+        continue;
+      }
       if (const auto blob = distractorBlob(distractor, camera, conditions.attenuation_per_m, t_s)) {
         addGaussianBlob(image, blob->centre_px, blob->radius_px,
                         extendedSourceRate_e_per_s(blob->radiance_nit, pixel_sr) * scale * exposure_s);

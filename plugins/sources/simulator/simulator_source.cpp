@@ -43,6 +43,7 @@ const core::ParameterBinder<SimulatorSettings>& simulatorParameterBinder() {
                                                 {"led_current_ma", &S::led_current_ma},
                                                 {"ambient", &S::ambient},
                                                 {"distractors", &S::distractors},
+                                                {"stray_lights", &S::stray_lights},
                                                 {"start_range_m", &S::start_range_m},
                                                 {"approach_speed_mps", &S::approach_speed_mps},
                                                 {"pilot_surge_mps", &S::pilot_surge_mps},
@@ -105,6 +106,7 @@ core::ScenarioOptions SimulatorSource::scenarioOptions() const {
   options.led_current_ma = overrideOf(settings_.led_current_ma);
   options.ambient_scale = overrideOf(settings_.ambient);
   options.distractor_count = settings_.distractors;
+  options.stray_light_count = settings_.stray_lights;
   options.start_range_m = overrideOf(settings_.start_range_m);
   options.approach_speed_mps = overrideOf(settings_.approach_speed_mps);
   if (settings_.sun_glare) options.sun_glare = true;

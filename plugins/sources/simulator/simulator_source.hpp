@@ -41,6 +41,7 @@ struct SimulatorSettings final {
   double led_current_ma{};
   double ambient{};
   int distractors{};
+  int stray_lights{};
   double start_range_m{};
   double approach_speed_mps{};
   double pilot_surge_mps{};

@@ -37,6 +37,11 @@ class TestScenario final : public QObject {
     options = {};
     options.horizontal_positions = 11;
     QVERIFY(!makeScenario("barge", options).isOk());
+    options = {};
+    options.stray_light_count = 51;
+    const auto too_many = makeScenario("docking", options);
+    QVERIFY(!too_many.isOk());
+    QVERIFY(too_many.error().find("stray_light_count") != std::string::npos);
   }
 
   void dockingApproachesFromStartToEnd_data() {
@@ -146,6 +151,45 @@ class TestScenario final : public QObject {
     QCOMPARE(sa.conditions.distractors.size(), std::size_t{3});
     QCOMPARE(sa.conditions.distractors[0].position_m.x(), sb.conditions.distractors[0].position_m.x());
     QVERIFY(sa.pose.position_m.y() != sc.pose.position_m.y());
+  }
+
+  void strayLightsJoinTheFishEachMovingItsOwnWay_data() {
+    QTest::addColumn<QString>("scenario");
+    QTest::newRow("docking") << "docking";
+    QTest::newRow("barge") << "barge";
+    QTest::newRow("static") << "static";
+    QTest::newRow("pool") << "pool";
+  }
+  void strayLightsJoinTheFishEachMovingItsOwnWay() {
+    QFETCH(QString, scenario);
+    ScenarioOptions options;
+    options.seed = 4;
+    options.distractor_count = 2;
+    options.stray_light_count = 4;
+    auto made = makeScenario(scenario.toStdString(), options);
+    QVERIFY2(made.isOk(), made.isOk() ? "" : made.error().c_str());
+    const ScenarioSample sample = *made.value()->sample(0);
+    QCOMPARE(sample.conditions.distractors.size(), std::size_t{6});
+    std::set<double> speeds;
+    for (std::size_t i = 2; i < 6; ++i) {
+      const Distractor& light = sample.conditions.distractors[i];
+      QVERIFY(light.space == DistractorSpace::World);
+      QVERIFY(light.position_m.x() >= 1.0 && light.position_m.x() <= 15.0);  // in front of the camera
+      QVERIFY(light.intensity_cd > 0.0 || light.radiance_nit > 0.0);
+      speeds.insert(light.velocity_m_per_s.norm());
+      QVERIFY(light.velocity_m_per_s.norm() > 0.0);
+    }
+    QCOMPARE(speeds.size(), std::size_t{4});  // each its own motion
+    // A lamp is a point light; the reflection after it a broader, diffuse patch.
+    const Distractor& lamp = sample.conditions.distractors[2];
+    const Distractor& reflection = sample.conditions.distractors[3];
+    QVERIFY(lamp.intensity_cd > 0.0);
+    QCOMPARE(reflection.intensity_cd, 0.0);
+    QVERIFY(reflection.radius_m > lamp.radius_m);
+    // Another seed puts them elsewhere.
+    options.seed = 5;
+    const ScenarioSample other = *makeScenario(scenario.toStdString(), options).value()->sample(0);
+    QVERIFY(other.conditions.distractors[2].position_m != lamp.position_m);
   }
 };
 

@@ -2,6 +2,8 @@
 // flashing, switches, bit depths, distractors and bad input.
 #include <QtTest>
 
+#include <numbers>
+
 #include <opencv2/core.hpp>
 
 #include "docksight/simulator/simulator.hpp"
@@ -288,6 +290,49 @@ class TestSceneRenderer final : public QObject {
     QVERIFY(clean.isOk() && fishy.isOk());
     QVERIFY(windowMean(fishy->image, {120.0, 100.0}, 1) > windowMean(clean->image, {120.0, 100.0}, 1) + 5.0);
     QCOMPARE(windowMean(fishy->image, {400.0, 450.0}, 1), windowMean(clean->image, {400.0, 450.0}, 1));
+  }
+
+  // A lamp is drawn as an LED is: in turbid water its glow carries it where a diffuse blob of the
+  // same intensity fades into the water.
+  void lampGlowsThroughTurbidWater_data() {
+    QTest::addColumn<double>("attenuation_per_m");
+    QTest::newRow("clear") << 0.1;
+    QTest::newRow("turbid") << 0.8;
+  }
+  void lampGlowsThroughTurbidWater() {
+    QFETCH(double, attenuation_per_m);
+    RenderRequest request = simtest::noseOnRequest(20.0);  // the UUV far off, out of the way
+    request.conditions.noise = false;
+    request.conditions.attenuation_per_m = attenuation_per_m;
+    request.exposure_us = 20000.0;
+    auto clean = renderer_.render(request);
+    const Eigen::Vector3d where(8.0, 1.0, 0.5);
+    const auto pixel = renderer_.camera().project(where);
+    QVERIFY(pixel);
+    constexpr double kIntensity_cd = 5.0, kRadius_m = 0.01;
+    RenderRequest lit = request;
+    lit.conditions.distractors.push_back(Distractor::lamp(where, kRadius_m, kIntensity_cd));
+    auto lamp = renderer_.render(lit);
+    RenderRequest diffuse = request;
+    diffuse.conditions.distractors.push_back(
+        Distractor::inWater(where, kRadius_m, kIntensity_cd / (std::numbers::pi * kRadius_m * kRadius_m)));
+    auto blob = renderer_.render(diffuse);
+    QVERIFY(clean.isOk() && lamp.isOk() && blob.isOk());
+    const auto signal = [&](const cv::Mat& image, int half) {
+      return windowMean(image, *pixel, half) - windowMean(clean->image, *pixel, half);
+    };
+    // The core stands out in clear and in turbid water; the light within 12 px (the glow's
+    // reach) is several times the diffuse blob's once the water is turbid.
+    QVERIFY2(signal(lamp->image, 3) > 5.0, qPrintable(QString::number(signal(lamp->image, 3))));
+    const double lamp_wide = signal(lamp->image, 12), blob_wide = signal(blob->image, 12);
+    if (attenuation_per_m > 0.5)
+      QVERIFY2(lamp_wide > 3.0 * std::max(blob_wide, 0.05), qPrintable(QStringLiteral("%1 against %2").arg(lamp_wide).arg(blob_wide)));
+    // Bad input is refused: a lamp must be in the water.
+    RenderRequest bad = request;
+    Distractor in_image = Distractor::inImage({10.0, 10.0}, 2.0, 1.0);
+    in_image.intensity_cd = 1.0;
+    bad.conditions.distractors.push_back(in_image);
+    QVERIFY(!renderer_.render(bad).isOk());
   }
 
   void badInputIsRefused_data() {

@@ -43,7 +43,7 @@ class TestSimulatorSource final : public QObject {
     QVERIFY(info->kind == PluginKind::Source);
     schema_ = info->schema;
     for (const char* name : {"scenario", "seed", "frames", "real_time", "frame_rate_hz", "depth_m", "turbidity",
-                             "led_current_ma", "ambient", "distractors", "sun_glare", "flashing", "camera", "uuv_model",
+                             "led_current_ma", "ambient", "distractors", "stray_lights", "sun_glare", "flashing", "camera", "uuv_model",
                              "motion_blur", "prnu_fraction", "dsnu_e", "hot_pixel_fraction",
                              "hot_pixel_dark_current_e_per_s", "edge_psf_growth", "camera_seed",
                              "exposure_latency_frames"}) {

@@ -66,6 +66,7 @@ struct ScenarioOptions final {
   std::optional<bool> flashing;
   std::optional<bool> clutter_structures;   // the bright structures (pool: on) behind the LEDs
   int distractor_count = 0;                 // fish / jellyfish drifting through the view
+  int stray_light_count = 0;                // other lamps and their reflections, 0-50
   int frames_per_pose = 2;                  // barge: frames at each pose
   int horizontal_positions = 5;             // barge: image positions per pose, 1..10
 };

@@ -40,11 +40,17 @@ struct Distractor final {
   // Peak radiance of the blob in cd/m^2 (nit), before attenuation by the water in front of it.
   // SceneRenderer::backgroundRadiance_nit() gives the water's own radiance for comparison.
   double radiance_nit = 10.0;
+  // World space only: > 0 makes it a lamp of this luminous intensity (cd) towards the camera,
+  // drawn as an LED is (sharp core over radius_m, the lens's scatter, the water's forward-scatter
+  // glow) instead of a diffuse blob; radiance_nit is then unused.
+  double intensity_cd = 0.0;
 
   static Distractor inImage(const Eigen::Vector2d& position_px, double radius_px, double radiance_nit,
                             const Eigen::Vector2d& velocity_px_per_s = Eigen::Vector2d::Zero());
   static Distractor inWater(const Eigen::Vector3d& position_m, double radius_m, double radiance_nit,
                             const Eigen::Vector3d& velocity_m_per_s = Eigen::Vector3d::Zero());
+  static Distractor lamp(const Eigen::Vector3d& position_m, double radius_m, double intensity_cd,
+                         const Eigen::Vector3d& velocity_m_per_s = Eigen::Vector3d::Zero());
 };
 
 // The water's colour as a colour camera sees it (a mono camera ignores it); B, G, R order.

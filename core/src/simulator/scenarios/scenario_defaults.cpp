@@ -4,8 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "../led_emission.hpp"
 #include "../random.hpp"
 #include "../water_model.hpp"
+#include "docksight/units.hpp"
 
 namespace docksight::core::simulator {
 
@@ -21,7 +23,43 @@ SceneConditions applyOptions(SceneConditions base, const ScenarioOptions& option
     base.structures.enabled = *options.clutter_structures;
   }
   base.distractors = driftingFish(options.distractor_count, options.seed, base);
+  for (Distractor& light : strayLights(options.stray_light_count, options.seed, base))
+    base.distractors.push_back(std::move(light));
   return base;
+}
+
+std::vector<Distractor> strayLights(int count, std::uint64_t seed, const SceneConditions& conditions) {
+  std::vector<Distractor> lights;
+  Xoshiro256 rng(streamSeed(seed, 0, 0x5721A7ull));
+  // What one of the UUV's white LEDs sends along its axis at the scene's current: a stray
+  // light is judged against it.
+  const double led_cd = ledIntensity_cd(ledFlux_lm(conditions.led_current_ma) * conditions.led_flux_scale,
+                                        patternExponent(degToRad(conditions.viewing_angle_deg)), 0.0);
+  for (int i = 0; i < count; ++i) {
+    // Every other one a reflection (of a lamp in a hull or the surface): dimmer and broader.
+    const bool reflection = i % 2 == 1;
+    // Between 2 and 15 m away, within the central field, each drifting its own way at up to
+    // 0.4 m/s (towards or away from the camera too).
+    const double range = 2.0 + 13.0 * rng.uniform();
+    const double bearing = (rng.uniform() - 0.5) * 0.6;
+    const double elevation = (rng.uniform() - 0.5) * 0.4;
+    const Eigen::Vector3d where(range * std::cos(bearing), range * std::sin(bearing), range * std::sin(elevation));
+    Eigen::Vector3d direction(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
+    if (direction.norm() < 1e-6) direction = Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d velocity = direction.normalized() * (0.05 + 0.35 * rng.uniform());
+    // A lamp a third to three times as intense as an LED (log-uniform), its lens 0.5-2 cm in
+    // radius; a reflection 5-30 % of an LED over a patch 4-10 cm in radius.
+    // A reflection is diffuse: seen through the water as any lit surface, without a glow.
+    if (reflection) {
+      const double radius_m = 0.04 + 0.06 * rng.uniform();
+      const double intensity_cd = (0.05 + 0.25 * rng.uniform()) * led_cd;
+      lights.push_back(Distractor::inWater(where, radius_m, intensity_cd / (std::numbers::pi * radius_m * radius_m), velocity));
+    } else {
+      const double intensity_cd = std::exp(std::log(1.0 / 3.0) + std::log(9.0) * rng.uniform()) * led_cd;
+      lights.push_back(Distractor::lamp(where, 0.005 + 0.015 * rng.uniform(), intensity_cd, velocity));
+    }
+  }
+  return lights;
 }
 
 std::vector<Distractor> driftingFish(int count, std::uint64_t seed, const SceneConditions& conditions) {
@@ -76,6 +114,7 @@ std::optional<std::string> commonOptionsProblem(const ScenarioOptions& options) 
   if (bad(options.ambient_scale, 0.0, 1000.0)) return "ambient_scale must be between 0 and 1000";
   if (bad(options.roll_offset_deg, -180.0, 180.0)) return "roll_offset_deg must be between -180 and 180 deg";
   if (options.distractor_count < 0 || options.distractor_count > 1000) return "distractor_count must be between 0 and 1000";
+  if (options.stray_light_count < 0 || options.stray_light_count > 50) return "stray_light_count must be between 0 and 50";
   if (options.frames_per_pose < 1 || options.frames_per_pose > 1000) return "frames_per_pose must be between 1 and 1000";
   if (options.horizontal_positions < 1 || options.horizontal_positions > 10) return "horizontal_positions must be between 1 and 10";
   return std::nullopt;

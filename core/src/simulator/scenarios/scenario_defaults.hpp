@@ -1,6 +1,6 @@
 #pragma once
 // Shared pieces of the scenarios: the report's water and light conditions by test, and the
-// fish that drift through the view.
+// fish and stray lights that drift through the view.
 #include <cstdint>
 #include <vector>
 
@@ -32,6 +32,10 @@ SceneConditions applyOptions(SceneConditions base, const ScenarioOptions& option
 // `count` fish in the water in front of the camera, placed and moving by `seed`, with
 // brightness relative to the background at the conditions' depth.
 std::vector<Distractor> driftingFish(int count, std::uint64_t seed, const SceneConditions& conditions);
+// `count` stray lights in the water in front of the camera, placed and moving by `seed`: lamps
+// about as intense as the UUV's LEDs at the conditions' current and, every other one, a dimmer
+// and broader reflection. What an identifier must not take for an LED.
+std::vector<Distractor> strayLights(int count, std::uint64_t seed, const SceneConditions& conditions);
 // Checks the options every scenario shares.
 std::optional<std::string> commonOptionsProblem(const ScenarioOptions& options);
 std::int64_t timestampOf_ns(std::size_t frame_index, double frame_rate_hz);
