@@ -36,6 +36,7 @@ const FactorSpec kFactorSpecs[] = {
     {"led_current_ma", FactorType::Number, 0.0, 1000.0, "mA"},
     {"error_budget", FactorType::Text, 0, 0, "none, report-2018, careful or a budget file"},
     {"distractors", FactorType::Integer, 0.0, 200.0, "drifting fish"},
+    {"stray_lights", FactorType::Integer, 0.0, 50.0, "stray lamps and their reflections"},
     {"identifier", FactorType::Text, 0, 0, "an identifier plugin id"},
     {"filter", FactorType::Text, 0, 0, "a filter plugin id or none"},
 };

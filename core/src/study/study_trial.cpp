@@ -100,7 +100,7 @@ Result<Configuration> studyTrialConfiguration(const StudyTrial& trial) {
   simulator.insert("real_time", false);
   simulator.insert("loop", false);
   for (const char* name : {"scenario", "start_range_m", "approach_speed_mps", "turbidity", "depth_m", "led_current_ma",
-                           "error_budget", "distractors"})
+                           "error_budget", "distractors", "stray_lights"})
     if (trial.settings.contains(QLatin1String(name))) simulator.insert(QLatin1String(name), trial.settings.value(QLatin1String(name)));
   return configuration;
 }

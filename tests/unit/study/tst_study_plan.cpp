@@ -6,6 +6,7 @@
 #include <set>
 
 #include "docksight/study/study_plan.hpp"
+#include "docksight/study/study_trial.hpp"
 
 using namespace docksight::core;
 
@@ -65,6 +66,18 @@ class TestStudyPlan : public QObject {
     QCOMPARE(plan->trials[1].settings.value("error_budget").toString(), QString("/plans/mine/b.json"));
     QCOMPARE(plan->normalized.value("factors").toObject().value("error_budget").toArray().at(1).toString(),
              QString("/plans/mine/b.json"));
+  }
+
+  void strayLightsReachTheSimulator() {
+    auto plan = studyPlanFromJson(parse(R"({"name": "s", "design": "grid", "seeds": 1,
+      "factors": {"stray_lights": [0, 2], "distractors": [1]}})"), "s.json", "/");
+    QVERIFY2(plan, plan ? "" : plan.error().c_str());
+    QCOMPARE(plan->trials.size(), std::size_t(2));
+    auto configuration = studyTrialConfiguration(plan->trials[1]);
+    QVERIFY2(configuration, configuration ? "" : configuration.error().c_str());
+    const QJsonObject simulator = configuration->parameters.at(configuration->source);
+    QCOMPARE(simulator.value("stray_lights").toInteger(), qint64(2));
+    QCOMPARE(simulator.value("distractors").toInteger(), qint64(1));
   }
 
   void randomPlanDrawsReproducibly() {
@@ -133,6 +146,9 @@ class TestStudyPlan : public QObject {
     QTest::newRow("fractional distractors")
         << R"({"name": "x", "design": "grid", "seeds": 1, "factors": {"distractors": [1.5]}})"
         << "p.json: factors.distractors[0] = 1.5 must be a whole number";
+    QTest::newRow("51 stray lights")
+        << R"({"name": "x", "design": "grid", "seeds": 1, "factors": {"stray_lights": [0, 51]}})"
+        << "p.json: factors.stray_lights[1] = 51 is outside [0, 50]";
     QTest::newRow("bad bin") << R"({"name": "x", "design": "grid", "seeds": 1, "range_bin_m": 0, "factors": {}})"
                              << "p.json: 'range_bin_m' = 0 is outside";
     QTest::newRow("fractional frames") << R"({"name": "x", "design": "grid", "seeds": 1, "frames": 2.5, "factors": {}})"
