@@ -1,5 +1,8 @@
 #include "geometry_identifier.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "plugin_metadata.hpp"
 
 namespace docksight::plugins::geometry {
@@ -66,8 +69,15 @@ core::Result<std::vector<core::LedIdentity>> GeometryIdentifier::identify(const 
     layout_ = std::move(layout).value();
     inherited_ambiguity_ = false;
   }
+  // The frame's other detections: an LED seen there but not (yet) a candidate is not missing.
+  seen_px_.clear();
+  for (std::size_t i = 0; i < input.detections->size(); ++i) {
+    if (std::find(input.candidates.begin(), input.candidates.end(), i) != input.candidates.end()) continue;
+    const cv::Point2d& centroid = (*input.detections)[i].centroid_px;
+    if (std::isfinite(centroid.x) && std::isfinite(centroid.y)) seen_px_.emplace_back(centroid.x, centroid.y);
+  }
   auto assigned = identifyByLayout(chosen, *input.uuv, *layout_, *input.camera, settings_.assignment,
-                                   input.prior_pose);
+                                   input.prior_pose, seen_px_);
   if (!assigned) return core::Status::error(std::string(kPluginId) + ": " + assigned.error());
   const bool ambiguous =
       assigned->ambiguous || (assigned->ambiguous_without_prior && input.sequence && inherited_ambiguity_);

@@ -5,6 +5,7 @@
 // carried from an ambiguous frame tells symmetric assignments apart only by repeating the
 // first frame's guess, so the ambiguity stays until the sequence is reset.
 #include <optional>
+#include <vector>
 
 #include "docksight/interfaces/led_identifier.hpp"
 #include "docksight/parameter_binding.hpp"
@@ -33,6 +34,7 @@ class GeometryIdentifier final : public core::LedIdentifier {
   GeometrySettings settings_;
   std::optional<LayoutAnalysis> layout_;
   bool inherited_ambiguity_ = false;
+  std::vector<Eigen::Vector2d> seen_px_;  // the frame's detections that are not candidates
 };
 
 }  // namespace docksight::plugins::geometry

@@ -84,8 +84,9 @@ RigidTransform rigidOf(const Pose& pose) { return RigidTransform{pose.rotation()
 class HypothesisScorer final {
  public:
   HypothesisScorer(const UuvModel& uuv, const CameraModel& camera, const LedAssignmentOptions& options,
-                   const std::vector<Eigen::Vector2d>& pixels, const std::optional<Pose>& prior)
-      : uuv_(uuv), camera_(camera), options_(options), pixels_(pixels), prior_(prior),
+                   const std::vector<Eigen::Vector2d>& pixels, const std::optional<Pose>& prior,
+                   const std::vector<Eigen::Vector2d>& seen_px)
+      : uuv_(uuv), camera_(camera), options_(options), pixels_(pixels), prior_(prior), seen_px_(seen_px),
         predicted_(uuv.leds.size()) {
     pairs_.reserve(uuv.leds.size() * pixels.size());
   }
@@ -139,7 +140,8 @@ class HypothesisScorer final {
     }
     cost += outlier_cost * static_cast<double>(m - h.matched);
     for (std::size_t j = 0; j < n; ++j)
-      if (predicted_[j].visibility == LedVisibility::Visible && !led_used[j]) ++h.missed;
+      if (predicted_[j].visibility == LedVisibility::Visible && !led_used[j] && !seenNear(*predicted_[j].pixel, gate_px))
+        ++h.missed;
     cost += outlier_cost * static_cast<double>(h.missed);
 
     const double attitude_sigma = degToRad(options_.attitude_sigma_deg);
@@ -193,7 +195,15 @@ class HypothesisScorer final {
   const CameraModel& camera_;
   const LedAssignmentOptions& options_;
   const std::vector<Eigen::Vector2d>& pixels_;
+  // Whether one of the frame's other detections lies within `gate_px` of `pixel`.
+  bool seenNear(const Eigen::Vector2d& pixel, double gate_px) const {
+    const double gate2 = gate_px * gate_px;
+    return std::any_of(seen_px_.begin(), seen_px_.end(),
+                       [&](const Eigen::Vector2d& seen) { return (seen - pixel).squaredNorm() <= gate2; });
+  }
+
   const std::optional<Pose>& prior_;
+  const std::vector<Eigen::Vector2d>& seen_px_;
   std::vector<PredictedLed> predicted_;
   std::vector<Pair> pairs_;
 };
@@ -270,7 +280,8 @@ std::optional<std::string> optionsProblem(const LedAssignmentOptions& o) {
 
 Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detections, const UuvModel& uuv,
                                           const LayoutAnalysis& layout, const CameraModel& camera,
-                                          const LedAssignmentOptions& options, const std::optional<Pose>& prior) {
+                                          const LedAssignmentOptions& options, const std::optional<Pose>& prior,
+                                          const std::vector<Eigen::Vector2d>& seen_px) {
   const std::size_t n_leds = uuv.leds.size();
   if (n_leds < 3 || n_leds > kMaxLayoutLeds)
     return Status::error("LED assignment: the layout rule handles models of 3 to " + std::to_string(kMaxLayoutLeds) +
@@ -302,7 +313,7 @@ Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detectio
   // noise level and misses none it predicts visible (Hypothesis::standsOutOfClutter).
   const std::size_t most = std::max<std::size_t>(3, m / 2 + 1);
 
-  HypothesisScorer scorer(uuv, camera, options, pixels, prior);
+  HypothesisScorer scorer(uuv, camera, options, pixels, prior, seen_px);
   PoseScreen screen(layout.positions_m, pq, camera, options);
   // Refinement: fit every matched LED, match again with the tight gate, refit when the
   // matching changed.

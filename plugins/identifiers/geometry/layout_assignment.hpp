@@ -93,10 +93,17 @@ struct LayoutAssignment final {
 // Error for a layout the rule cannot handle (fewer than three LEDs or more than 32, or all on
 // one line), an analysis of another layout, or bad options; no correspondences for fewer than
 // three usable detections or when no hypothesis explains most of the candidates.
+//
+// `seen_px` are the frame's other detections, those not offered as candidates (while tracking,
+// blobs whose tracks are not confirmed yet): an LED a hypothesis predicts visible where one of
+// them lies was seen, so it does not count against the hypothesis as missed. Without them a
+// vehicle whose fourth LED has just come into view would be explained more cheaply by a wrong
+// three-LED pose that predicts that LED hidden.
 core::Result<LayoutAssignment> identifyByLayout(const std::vector<core::Detection>& detections,
                                                 const core::UuvModel& uuv, const LayoutAnalysis& layout,
                                                 const core::CameraModel& camera, const LedAssignmentOptions& options,
-                                                const std::optional<core::Pose>& prior = std::nullopt);
+                                                const std::optional<core::Pose>& prior = std::nullopt,
+                                                const std::vector<Eigen::Vector2d>& seen_px = {});
 
 // The correspondences of identifyByLayout, analysing the layout on each call (the identifier
 // keeps its analysis between frames).

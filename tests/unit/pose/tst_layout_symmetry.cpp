@@ -146,6 +146,8 @@ class TestLayoutSymmetry final : public QObject {
   void identifiesLargeLayoutsInClutter_data();
   void identifiesLargeLayoutsInClutter();
   void followsThePrior();
+  void anLedSeenButNotACandidateIsNotMissing_data();
+  void anLedSeenButNotACandidateIsNotMissing();
   void flagsARivalWhenAsked_data();
   void flagsARivalWhenAsked();
 };
@@ -355,6 +357,45 @@ void TestLayoutSymmetry::followsThePrior() {
   QVERIFY(result->ambiguous_without_prior);
   QCOMPARE(result->correspondences.size(), std::size_t{5});
   for (const auto& c : result->correspondences) QCOMPARE(truthOf(view, c), static_cast<int>(c.led_index));
+}
+
+// Close to the dock, nose on: the port fin's LED has just come into view and its track is not
+// confirmed yet, so three LEDs are candidates and the fourth is one of the frame's other
+// detections. Counted as missing, it made a wrong three-LED pose that predicts it hidden the
+// cheaper explanation (a jump of 0.3 m from the prior); seen, it leaves the truth the best.
+void TestLayoutSymmetry::anLedSeenButNotACandidateIsNotMissing_data() {
+  QTest::addColumn<double>("range_m");
+  QTest::addColumn<double>("yaw_deg");
+  QTest::newRow("2.4 m") << 2.4 << 177.7;
+  QTest::newRow("2.6 m") << 2.6 << 182.0;
+  QTest::newRow("3.0 m") << 3.0 << 176.0;
+}
+
+void TestLayoutSymmetry::anLedSeenButNotACandidateIsNotMissing() {
+  QFETCH(double, range_m);
+  QFETCH(double, yaw_deg);
+  const core::UuvModel uuv = loadModel("iver2-5led.json");
+  auto camera = core::loadCameraModel(std::string(DOCKSIGHT_RESOURCE_DIR) + "/models/camera-696x520.json");
+  QVERIFY(camera.isOk());
+  const core::Pose truth = makePose(range_m, -1.2, 1.3, 0.0, -1.1, yaw_deg);
+  core::Pose prior = truth;  // the last frame's pose, 0.1 s before
+  prior.position_m.x() += 0.036;
+  prior.yaw_rad -= core::degToRad(0.2);
+  const std::size_t nose = 0, top = 1, starboard = 2, port = 4;
+  QCOMPARE(uuv.leds[port].id, std::string("fin_port"));
+  const View view = makeView(camera.value(), uuv, truth, {nose, top, starboard}, 0, 3, false);
+  const auto port_px = camera->project(truth.toCamera(uuv.leds[port].position_m));
+  QVERIFY(port_px);
+  const geometry::LedAssignmentOptions options = geometry::geometryParameterBinder().defaults().assignment;
+  const auto analysis = geometry::analyseLayout(uuv, options.symmetry_tolerance_m, geometry::kMaxLayoutLeds);
+  QVERIFY(analysis.isOk());
+  const auto result =
+      geometry::identifyByLayout(view.detections, uuv, analysis.value(), camera.value(), options, prior, {*port_px});
+  QVERIFY(result.isOk());
+  QCOMPARE(result->correspondences.size(), std::size_t{3});
+  for (const auto& c : result->correspondences) QCOMPARE(truthOf(view, c), static_cast<int>(c.led_index));
+  QVERIFY(result->pose);
+  QVERIFY(test::positionError(*result->pose, truth) < 0.01 * range_m);
 }
 
 // A stray light where the vehicle's nose would be were it pitched 15 deg: the fins alone barely
