@@ -367,7 +367,8 @@ Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detectio
   std::array<RigidTransform, 4> roots;
   const double outlier_cost = options.gate_sigma * options.gate_sigma;
   // A winner that fits at the noise level but leaves detections over is final only when no
-  // single substitution comes within the ambiguity margin of it: one leftover detection taken
+  // single substitution comes within the rival margin of it (by default: does better; the
+  // rivals' ambiguity flag below uses the same margin): one leftover detection taken
   // for one of its LEDs, the pose refitted (a reflection where a tilted vehicle's nose would be
   // is such a competitor).
   // Competitors that differ in two or more detections would need that many coincidences.
@@ -391,7 +392,7 @@ Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detectio
         if (!std::isfinite(competitor.cost) || competitor.key(m) == key) continue;
         refined.push_back(competitor);
         if (competitor.cost < best.cost) best = competitor;
-        if (competitor.cost < winner.cost + options.ambiguity_chi_square) return false;
+        if (competitor.cost < winner.cost + options.rival_chi_square) return false;
       }
     }
     return true;
