@@ -55,6 +55,12 @@ class TestCli final : public QObject {
 
 namespace {
 
+// A file's whole content (empty when it cannot be read).
+QByteArray bytes(const QString& path) {
+  QFile file(path);
+  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
 // Results rows by frame number, without the wall-time column latency_us.
 std::map<QString, QByteArray> rowsByFrame(const QString& path) {
   QFile file(path);
@@ -148,10 +154,6 @@ void TestCli::simulateWithAnErrorBudget() {
 // The image-effect options change the frames, never the truth; the same camera seed gives the
 // same hot pixels in every frame; motion blur changes the moving docking UUV's frames.
 void TestCli::simulateTakesImageEffects() {
-  const auto bytes = [](const QString& path) {
-    QFile file(path);
-    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-  };
   const auto image = [](const QString& directory, const char* name) {
     return cv::imread((directory + "/frames/" + name).toStdString(), cv::IMREAD_UNCHANGED);
   };
@@ -185,10 +187,6 @@ void TestCli::simulateTakesImageEffects() {
 }
 
 void TestCli::simulateAddsStrayLightsAndFish() {
-  const auto bytes = [](const QString& path) {
-    QFile file(path);
-    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-  };
   const QStringList common{"simulate", "--scenario", "static", "--frames", "2", "--seed", "5", "--exposure-us", "20000"};
   const QString plain = work_.filePath("lights-none"), lit = work_.filePath("lights-four");
   const Run a = runCli(common + QStringList{"--out", plain});
