@@ -1,4 +1,4 @@
-// docksight-cli simulate --scenario docking|docking-5ma|barge|static|pool|pool-white|pool-green --out DIR [--seed N]
+// docksight-cli simulate --scenario docking|docking-5ma|barge|static|pool|pool-white|pool-green|ring --out DIR [--seed N]
 //                        [--frames N] [--exposure auto|operator|controller|truth] [--exposure-us E]
 //                        [--exposure-schedule FILE] [--settle-frames N] [--controller-config FILE]
 //                        [--gain-db G] [--depth-m D] [--camera FILE] [--uuv FILE] [--force]
@@ -48,7 +48,7 @@ int runSimulateCommand(const QStringList& arguments) {
   QCommandLineParser parser;
   parser.setApplicationDescription("Render a simulator scenario into a sequence directory with truth.csv.");
   parser.addHelpOption();
-  parser.addOption({"scenario", "docking, docking-5ma, barge, static, pool, pool-white, pool-green or checkerboard.", "name",
+  parser.addOption({"scenario", "docking, docking-5ma, barge, static, pool, pool-white, pool-green, ring or checkerboard.", "name",
                     "docking"});
   parser.addOption({"out", "Output sequence directory: new, or empty (a directory holding a sequence is never written).",
                     "dir"});

@@ -27,6 +27,7 @@ target_sources(docksight_core PRIVATE
   scenarios/barge_scenario.cpp
   scenarios/docking_scenario.cpp
   scenarios/pool_scenario.cpp
+  scenarios/ring_scenario.cpp
   scenarios/scenario_defaults.cpp
   scenarios/scenario_factory.cpp
   scenarios/static_scenario.cpp

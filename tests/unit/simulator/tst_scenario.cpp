@@ -4,6 +4,7 @@
 
 #include <set>
 
+#include "docksight/io/model_files.hpp"
 #include "docksight/simulator/scenario.hpp"
 #include "docksight/units.hpp"
 
@@ -153,12 +154,65 @@ class TestScenario final : public QObject {
     QVERIFY(sa.pose.position_m.y() != sc.pose.position_m.y());
   }
 
+  // The camera on the vehicle homes on the docking ring: 15 m to 1 m, seen obliquely at first and
+  // nearly square on at the end, rolling through more than the ring's 45 deg symmetry, in view
+  // all the way in.
+  void ringApproachesOffAxisAndRolling_data() {
+    QTest::addColumn<int>("seed");
+    QTest::newRow("seed 1") << 1;
+    QTest::newRow("seed 2") << 2;
+    QTest::newRow("seed 7") << 7;
+  }
+  void ringApproachesOffAxisAndRolling() {
+    QFETCH(int, seed);
+    const auto models = scenarioModels("ring");
+    QVERIFY(models);
+    auto camera = loadCameraModel(std::string(DOCKSIGHT_RESOURCE_DIR) + "/" + models->camera);
+    auto ring = loadUuvModel(std::string(DOCKSIGHT_RESOURCE_DIR) + "/" + models->uuv);
+    QVERIFY(camera.isOk() && ring.isOk());
+    QCOMPARE(ring->leds.size(), std::size_t{8});
+    ScenarioOptions options;
+    options.seed = static_cast<std::uint64_t>(seed);
+    auto scenario = makeScenario("ring", options);
+    QVERIFY2(scenario.isOk(), scenario.isOk() ? "" : scenario.error().c_str());
+    const std::size_t frames = scenario.value()->frameCount();
+    QVERIFY(frames >= 100);
+    const ScenarioSample first = *scenario.value()->sample(0), last = *scenario.value()->sample(frames - 1);
+    QVERIFY(std::abs(first.pose.range_m() - 15.0) < 1.0);
+    QVERIFY(std::abs(last.pose.range_m() - 1.0) < 0.1);
+    // Obliquity: the ring's axis against the line of sight.
+    const auto obliquity_deg = [](const Pose& pose) {
+      const Eigen::Vector3d axis = pose.rotation() * Eigen::Vector3d::UnitX();
+      return radToDeg(std::acos(std::clamp(-axis.dot(pose.position_m.normalized()), -1.0, 1.0)));
+    };
+    QVERIFY2(obliquity_deg(first.pose) > 20.0, qPrintable(QString::number(obliquity_deg(first.pose))));
+    QVERIFY2(obliquity_deg(last.pose) < 10.0, qPrintable(QString::number(obliquity_deg(last.pose))));
+    double swept_rad = 0.0;
+    for (std::size_t i = 0; i < frames; ++i) {
+      const ScenarioSample s = *scenario.value()->sample(i);
+      if (i > 0) swept_rad += std::abs(wrapAngle(s.pose.roll_rad - scenario.value()->sample(i - 1)->pose.roll_rad));
+      std::size_t in_view = 0;
+      for (const Led& led : ring->leds) {
+        const auto pixel = camera->project(s.pose.toCamera(led.position_m));
+        if (pixel && pixel->x() >= 0.0 && pixel->x() < camera->width_px && pixel->y() >= 0.0 &&
+            pixel->y() < camera->height_px)
+          ++in_view;
+      }
+      // The wide camera keeps the whole ring in view to about 1.3 m, three or more LEDs to the end.
+      const std::size_t needed = s.pose.range_m() >= 1.5 ? ring->leds.size() : 3;
+      QVERIFY2(in_view >= needed, qPrintable(QStringLiteral("frame %1 at %2 m: %3 LEDs in view")
+                                                 .arg(i).arg(s.pose.range_m()).arg(in_view)));
+    }
+    QVERIFY2(radToDeg(swept_rad) > 90.0, qPrintable(QString::number(radToDeg(swept_rad))));
+  }
+
   void strayLightsJoinTheFishEachMovingItsOwnWay_data() {
     QTest::addColumn<QString>("scenario");
     QTest::newRow("docking") << "docking";
     QTest::newRow("barge") << "barge";
     QTest::newRow("static") << "static";
     QTest::newRow("pool") << "pool";
+    QTest::newRow("ring") << "ring";
   }
   void strayLightsJoinTheFishEachMovingItsOwnWay() {
     QFETCH(QString, scenario);

@@ -103,7 +103,7 @@ struct ScenarioModels final {
 };
 std::optional<ScenarioModels> scenarioModels(const std::string& name);
 
-// "docking", "docking-5ma", "barge", "static", "pool", "pool-white" or "pool-green"; unknown names and bad options fail with the
+// "docking", "docking-5ma", "barge", "static", "pool", "pool-white", "pool-green" or "ring"; unknown names and bad options fail with the
 // reason.
 Result<std::unique_ptr<Scenario>> makeScenario(const std::string& name, const ScenarioOptions& options);
 std::vector<std::string> scenarioNames();

@@ -3,18 +3,20 @@
 #include "docksight/simulator/scenario.hpp"
 #include "scenario_defaults.hpp"
 #include "pool_scenario.hpp"
+#include "ring_scenario.hpp"
 #include "static_scenario.hpp"
 
 namespace docksight::core {
 
 std::vector<std::string> scenarioNames() {
-  return {"docking", "docking-5ma", "barge", "static", "pool", "pool-white", "pool-green"};
+  return {"docking", "docking-5ma", "barge", "static", "pool", "pool-white", "pool-green", "ring"};
 }
 
 std::optional<ScenarioModels> scenarioModels(const std::string& name) {
   if (name == "pool") return ScenarioModels{simulator::kPoolCameraModel, "models/dock-ring-8blue.json"};
   if (name == "pool-white") return ScenarioModels{simulator::kPoolCameraModel, "models/dock-ring-8white.json"};
   if (name == "pool-green") return ScenarioModels{simulator::kPoolCameraModel, "models/dock-ring-8green.json"};
+  if (name == "ring") return ScenarioModels{simulator::kRingCameraModel, simulator::kRingModel};
   return std::nullopt;
 }
 
@@ -31,6 +33,8 @@ Result<std::unique_ptr<Scenario>> makeScenario(const std::string& name, const Sc
     scenario = std::make_unique<simulator::StaticScenario>(options);
   } else if (name == "pool" || name == "pool-white" || name == "pool-green") {
     scenario = std::make_unique<simulator::PoolScenario>(name, options);
+  } else if (name == "ring") {
+    scenario = std::make_unique<simulator::RingScenario>(options);
   } else {
     std::string known;
     for (const std::string& candidate : scenarioNames()) known += (known.empty() ? "" : ", ") + candidate;
