@@ -204,6 +204,9 @@ class TestScenario final : public QObject {
                                                  .arg(i).arg(s.pose.range_m()).arg(in_view)));
     }
     QVERIFY2(radToDeg(swept_rad) > 90.0, qPrintable(QString::number(radToDeg(swept_rad))));
+    // At 1 m/s the run ends on arrival: 14 s at 10 Hz and the frame at 1 m.
+    options.approach_speed_mps = 1.0;
+    QCOMPARE(makeScenario("ring", options).value()->frameCount(), std::size_t{141});
   }
 
   void strayLightsJoinTheFishEachMovingItsOwnWay_data() {

@@ -19,12 +19,7 @@ DockingScenario::DockingScenario(std::string name, const ScenarioOptions& option
   conditions_ = applyOptions(base, options);
   start_range_m_ = options.start_range_m.value_or(kDockingStartRange_m);
   end_range_m_ = options.end_range_m.value_or(kDockingEndRange_m);
-  frames_ = options.frames > 0 ? options.frames : kDockingFrames;
-  if (options.frames == 0 && options.approach_speed_mps) {
-    // The frame after the one at the end range is never rendered: the run ends on arrival.
-    const double duration_s = std::abs(start_range_m_ - end_range_m_) / *options.approach_speed_mps;
-    frames_ = static_cast<std::size_t>(std::llround(duration_s * options.frame_rate_hz)) + 1;
-  }
+  frames_ = approachFrames(options, start_range_m_, end_range_m_, kDockingFrames);
   roll_offset_rad_ = degToRad(options.roll_offset_deg.value_or(0.0));
   Xoshiro256 rng(streamSeed(options.seed, 0, 0xD0C));
   const double two_pi = 2.0 * std::numbers::pi;

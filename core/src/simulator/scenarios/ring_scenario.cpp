@@ -19,11 +19,7 @@ RingScenario::RingScenario(const ScenarioOptions& options) : options_(options) {
   conditions_ = applyOptions(base, options);
   start_range_m_ = options.start_range_m.value_or(kRingStartRange_m);
   end_range_m_ = options.end_range_m.value_or(kRingEndRange_m);
-  frames_ = options.frames > 0 ? options.frames : kRingFrames;
-  if (options.frames == 0 && options.approach_speed_mps) {
-    const double duration_s = std::abs(start_range_m_ - end_range_m_) / *options.approach_speed_mps;
-    frames_ = static_cast<std::size_t>(std::llround(duration_s * options.frame_rate_hz)) + 1;
-  }
+  frames_ = approachFrames(options, start_range_m_, end_range_m_, kRingFrames);
   Xoshiro256 rng(streamSeed(options.seed, 0, 0x121A6ull));
   const double two_pi = 2.0 * std::numbers::pi;
   phase_sway_ = two_pi * rng.uniform();

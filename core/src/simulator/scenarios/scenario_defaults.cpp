@@ -124,6 +124,15 @@ std::int64_t timestampOf_ns(std::size_t frame_index, double frame_rate_hz) {
   return static_cast<std::int64_t>(std::llround(static_cast<double>(frame_index) * 1e9 / frame_rate_hz));
 }
 
+std::size_t approachFrames(const ScenarioOptions& options, double start_range_m, double end_range_m,
+                           std::size_t default_frames) {
+  if (options.frames > 0) return options.frames;
+  if (!options.approach_speed_mps) return default_frames;
+  // The frame after the one at the end range is never rendered: the run ends on arrival.
+  const double duration_s = std::abs(start_range_m - end_range_m) / *options.approach_speed_mps;
+  return static_cast<std::size_t>(std::llround(duration_s * options.frame_rate_hz)) + 1;
+}
+
 double approachRange_m(std::size_t frame_index, std::size_t frames, double start_range_m, double end_range_m) {
   const double progress = frames > 1 ? static_cast<double>(frame_index) / static_cast<double>(frames - 1) : 0.0;
   return start_range_m + (end_range_m - start_range_m) * progress;

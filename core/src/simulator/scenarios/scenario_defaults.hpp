@@ -39,6 +39,10 @@ std::vector<Distractor> strayLights(int count, std::uint64_t seed, const SceneCo
 // Checks the options every scenario shares.
 std::optional<std::string> commonOptionsProblem(const ScenarioOptions& options);
 std::int64_t timestampOf_ns(std::size_t frame_index, double frame_rate_hz);
+// Frames of a straight approach: `options.frames` when set; else, with approach_speed_mps, as
+// many as reach the end range at that speed (the run ends on arrival); else `default_frames`.
+std::size_t approachFrames(const ScenarioOptions& options, double start_range_m, double end_range_m,
+                           std::size_t default_frames);
 // The range of a straight approach from start to end over `frames` frames, at `frame_index`.
 double approachRange_m(std::size_t frame_index, std::size_t frames, double start_range_m, double end_range_m);
 // A sinusoidal sway (or heave) that grows with range up to a limit: min(limit, per_range x
