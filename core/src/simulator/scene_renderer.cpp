@@ -151,6 +151,29 @@ struct SceneRenderer::Impl final {
 
   bool colour() const { return isColour(camera.pixel_format); }
 
+  // The share of a `colour` light's signal that channel `ch` collects (1 for the mono camera,
+  // -1) and the water's attenuation of it there.
+  std::pair<double, double> channelShareAndAttenuation(LedColour colour, const SceneConditions& conditions, int ch) const {
+    if (ch < 0) return {1.0, conditions.attenuation_per_m * colourAttenuationFactor(colour)};
+    const auto k = static_cast<std::size_t>(ch);
+    return {ledChannelShare(colour)[k] * kColourFilterResponse[k], channelAttenuation_per_m(conditions)[k]};
+  }
+
+  // A point light of `intensity_cd` towards the camera at `range_m` through water attenuating
+  // by `attenuation_per_m`, seen at `pixel` from an emitter `emitter_radius_m` in radius: its
+  // sharp image, the water's forward-scatter glow and their spreads.
+  void setPointLight(LedLight& light, double intensity_cd, double attenuation_per_m, double range_m,
+                     const Eigen::Vector2d& pixel, double emitter_radius_m) const {
+    const double illuminance = intensity_cd / (range_m * range_m);
+    const double rate = pointSourceRate_e_per_s(illuminance);
+    const PointSourceLight water = pointSourceTransmission(attenuation_per_m, range_m);
+    light.direct_e_per_s = rate * water.direct_fraction;
+    light.glow_e_per_s = rate * water.glow_fraction;
+    const double emitter_px = camera.fx_px * emitter_radius_m / range_m;
+    light.core_sigma_px = std::hypot(kOpticsBlurSigma_px * edgeBlurFactor(pixel), emitter_px);
+    light.glow_gamma_px = std::max(1.0, camera.fx_px * water.glow_halfwidth_rad);
+  }
+
   // The light of LED `index` as channel `ch` sees it (-1: the mono camera).
   LedLight lightOf(std::size_t index, const RenderRequest& request, int ch = -1) const {
     const Led& led = uuv.leds[index];
@@ -161,22 +184,13 @@ struct SceneRenderer::Impl final {
     if (!a.in_front || !a.lit || !a.emitting_towards_camera || !(a.range_m > 0.0)) return light;
     double flux = ledFlux_lm(conditions.currentOf_ma(index)) * colourSignalFactor(led.colour);
     if (conditions.led_flux_scale != 1.0) flux *= conditions.led_flux_scale;
-    double attenuation_per_m = conditions.attenuation_per_m * colourAttenuationFactor(led.colour);
-    if (ch >= 0) {
-      const auto k = static_cast<std::size_t>(ch);
-      flux *= ledChannelShare(led.colour)[k] * kColourFilterResponse[k];
-      attenuation_per_m = channelAttenuation_per_m(conditions)[k];
-    }
+    const auto [share, attenuation_per_m] = channelShareAndAttenuation(led.colour, conditions, ch);
+    flux *= share;
     const double intensity = ledIntensity_cd(flux, patternExponent(degToRad(conditions.viewing_angle_deg)),
                                              a.off_axis_angle_rad);
-    const double illuminance = intensity / (a.range_m * a.range_m);
-    const double rate = pointSourceRate_e_per_s(illuminance);
-    const PointSourceLight water = pointSourceTransmission(attenuation_per_m, a.range_m);
-    light.direct_e_per_s = a.occlusion_depth_m > 0.0 ? 0.0 : rate * water.direct_fraction;
-    light.glow_e_per_s = rate * water.glow_fraction * a.halo_fraction;
-    const double emitter_px = camera.fx_px * kLedEmitterRadius_m / a.range_m;
-    light.core_sigma_px = std::hypot(kOpticsBlurSigma_px * edgeBlurFactor(a.pixel), emitter_px);
-    light.glow_gamma_px = std::max(1.0, camera.fx_px * water.glow_halfwidth_rad);
+    setPointLight(light, intensity, attenuation_per_m, a.range_m, a.pixel, kLedEmitterRadius_m);
+    if (a.occlusion_depth_m > 0.0) light.direct_e_per_s = 0.0;
+    light.glow_e_per_s *= a.halo_fraction;
     return light;
   }
 
@@ -187,20 +201,25 @@ struct SceneRenderer::Impl final {
     const auto pixel = camera.project(where);
     const double range_m = where.norm();
     if (!pixel || !(range_m > 0.0)) return;
-    double intensity = lamp.intensity_cd;
-    double attenuation_per_m = conditions.attenuation_per_m * colourAttenuationFactor(LedColour::White);
-    if (channel >= 0) {
-      const auto k = static_cast<std::size_t>(channel);
-      intensity *= ledChannelShare(LedColour::White)[k] * kColourFilterResponse[k];
-      attenuation_per_m = channelAttenuation_per_m(conditions)[k];
-    }
-    const double rate = pointSourceRate_e_per_s(intensity / (range_m * range_m));
-    const PointSourceLight water = pointSourceTransmission(attenuation_per_m, range_m);
-    const double direct_e = rate * water.direct_fraction * exposure_s;
-    const double core_sigma_px = std::hypot(kOpticsBlurSigma_px * edgeBlurFactor(*pixel), camera.fx_px * lamp.radius_m / range_m);
-    addIntegratedGaussian(*target, *pixel, core_sigma_px, direct_e * (1.0 - kLensScatterFraction));
-    addMoffat(*target, *pixel, kLensScatterGamma_px, direct_e * kLensScatterFraction);
-    addMoffat(*target, *pixel, std::max(1.0, camera.fx_px * water.glow_halfwidth_rad), rate * water.glow_fraction * exposure_s);
+    const auto [share, attenuation_per_m] = channelShareAndAttenuation(LedColour::White, conditions, channel);
+    LedLight light;
+    setPointLight(light, lamp.intensity_cd * share, attenuation_per_m, range_m, *pixel, lamp.radius_m);
+    drawPointLight(light, *pixel, exposure_s, conditions.veiling_glare, kAllParts);
+  }
+
+  // A point light's sharp core (kCorePart) and its wide parts (kWidePart: the lens's scatter,
+  // the water's glow, the veiling glare) at `pixel` over `exposure_s` seconds.
+  void drawPointLight(const LedLight& light, const Eigen::Vector2d& pixel, double exposure_s, const VeilingGlare& glare,
+                      unsigned parts) {
+    ElectronImage& image = *target;
+    const double direct_e = light.direct_e_per_s * exposure_s;
+    if ((parts & kCorePart) != 0u)
+      addIntegratedGaussian(image, pixel, light.core_sigma_px, direct_e * (1.0 - kLensScatterFraction - glare.fraction));
+    if ((parts & kWidePart) == 0u) return;
+    addMoffat(image, pixel, kLensScatterGamma_px, direct_e * kLensScatterFraction);
+    addMoffat(image, pixel, light.glow_gamma_px, light.glow_e_per_s * exposure_s);
+    if (glare.fraction > 0.0)
+      addMoffat(image, pixel, std::max(1.0, camera.fx_px * glare.width_rad), direct_e * glare.fraction);
   }
 
   // How much wider the lens blur is at `pixel` than on the axis (ImageEffects::edge_psf_growth).
@@ -223,15 +242,8 @@ struct SceneRenderer::Impl final {
     ElectronImage& image = *target;
     const LedLight light = lightOf(index, at, channel);
     const Eigen::Vector2d& pixel = light.appearance.pixel;
-    const double direct_e = light.direct_e_per_s * exposure_s;
-    const VeilingGlare& glare = at.conditions.veiling_glare;
-    if ((parts & kCorePart) != 0u)
-      addIntegratedGaussian(image, pixel, light.core_sigma_px, direct_e * (1.0 - kLensScatterFraction - glare.fraction));
+    drawPointLight(light, pixel, exposure_s, at.conditions.veiling_glare, parts);
     if ((parts & kWidePart) == 0u) return;
-    addMoffat(image, pixel, kLensScatterGamma_px, direct_e * kLensScatterFraction);
-    addMoffat(image, pixel, light.glow_gamma_px, light.glow_e_per_s * exposure_s);
-    if (glare.fraction > 0.0)
-      addMoffat(image, pixel, std::max(1.0, camera.fx_px * glare.width_rad), direct_e * glare.fraction);
 
     // Reflection on the hull beside a fin LED at short range.
     const SceneConditions& conditions = at.conditions;
