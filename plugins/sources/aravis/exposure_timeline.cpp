@@ -19,7 +19,7 @@ void ExposureTimeline::reset(double exposure_us, std::int64_t nominal_interval_n
   nominal_interval_ns_ = std::max<std::int64_t>(nominal_interval_ns, 0);
   changes_.clear();
   intervals_ns_.clear();
-  have_last_ = false;
+  last_received_ns_.reset();
 }
 
 std::int64_t ExposureTimeline::longestRecentIntervalNs() const {
@@ -38,12 +38,11 @@ void ExposureTimeline::noteChange(std::int64_t written_ns, double exposure_us) {
 }
 
 double ExposureTimeline::exposureForFrame(std::int64_t received_ns) {
-  if (have_last_ && received_ns > last_received_ns_) {
-    intervals_ns_.push_back(received_ns - last_received_ns_);
+  if (last_received_ns_ && received_ns > *last_received_ns_) {
+    intervals_ns_.push_back(received_ns - *last_received_ns_);
     if (intervals_ns_.size() > kRememberedIntervals) intervals_ns_.pop_front();
   }
-  if (!have_last_ || received_ns > last_received_ns_) last_received_ns_ = received_ns;
-  have_last_ = true;
+  if (!last_received_ns_ || received_ns > *last_received_ns_) last_received_ns_ = received_ns;
   while (!changes_.empty() && received_ns >= changes_.front().effective_ns) {
     current_us_ = changes_.front().exposure_us;
     changes_.pop_front();

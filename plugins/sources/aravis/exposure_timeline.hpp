@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <optional>
 
 namespace docksight::plugins::aravis {
 
@@ -44,8 +45,7 @@ class ExposureTimeline {
   std::int64_t nominal_interval_ns_ = 0;
   std::deque<Change> changes_;
   std::deque<std::int64_t> intervals_ns_;
-  std::int64_t last_received_ns_ = 0;
-  bool have_last_ = false;
+  std::optional<std::int64_t> last_received_ns_;  // the latest arrival seen on this stream
 };
 
 }  // namespace docksight::plugins::aravis

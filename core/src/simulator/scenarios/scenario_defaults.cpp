@@ -47,9 +47,9 @@ std::vector<Distractor> strayLights(int count, std::uint64_t seed, const SceneCo
     Eigen::Vector3d direction(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
     if (direction.norm() < 1e-6) direction = Eigen::Vector3d::UnitY();
     const Eigen::Vector3d velocity = direction.normalized() * (0.05 + 0.35 * rng.uniform());
-    // A lamp a third to three times as intense as an LED (log-uniform), its lens 0.5-2 cm in
-    // radius; a reflection 5-30 % of an LED over a patch 4-10 cm in radius.
-    // A reflection is diffuse: seen through the water as any lit surface, without a glow.
+    // A reflection: 5-30 % of an LED over a patch 4-10 cm in radius, diffuse (seen through the
+    // water as any lit surface, without a glow). A lamp: a third to three times as intense as
+    // an LED (log-uniform), its lens 0.5-2 cm in radius.
     if (reflection) {
       const double radius_m = 0.04 + 0.06 * rng.uniform();
       const double intensity_cd = (0.05 + 0.25 * rng.uniform()) * led_cd;
