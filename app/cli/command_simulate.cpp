@@ -42,6 +42,30 @@ bool parseNumber(const QCommandLineParser& parser, const QString& name, double& 
   return ok;
 }
 
+// --flashing off|on-off|bright-dim and --flash-dim: how the LEDs show their flash codes.
+bool parseFlashing(const QCommandLineParser& parser, core::ScenarioOptions& options) {
+  const QString mode = parser.value("flashing");
+  if (mode != "off" && mode != "on-off" && mode != "bright-dim") {
+    std::fprintf(stderr, "simulate: --flashing must be off, on-off or bright-dim, not '%s'\n", qPrintable(mode));
+    return false;
+  }
+  bool ok = false;
+  const double dim = parser.value("flash-dim").toDouble(&ok);
+  if (!ok || !(dim >= 0.05 && dim <= 0.9)) {
+    std::fprintf(stderr, "simulate: --flash-dim must be a number from 0.05 to 0.9, not '%s'\n",
+                 qPrintable(parser.value("flash-dim")));
+    return false;
+  }
+  if (parser.isSet("flash-dim") && mode != "bright-dim") {
+    std::fputs("simulate: --flash-dim applies to --flashing bright-dim only\n", stderr);
+    return false;
+  }
+  if (mode == "off") return true;
+  options.flashing = true;
+  options.flash_dim_fraction = mode == "bright-dim" ? dim : 0.0;
+  return true;
+}
+
 }  // namespace
 
 int runSimulateCommand(const QStringList& arguments) {
@@ -81,6 +105,13 @@ int runSimulateCommand(const QStringList& arguments) {
                     "other one, a dimmer, broader reflection, each drifting its own way 2-15 m in front of the camera "
                     "(default 0; placed by --seed).",
                     "n", "0"});
+  parser.addOption({"flashing",
+                    "LEDs show their flash codes (uuv.json 'flash_code'), one bit per frame: on-off (a '0' bit is "
+                    "dark) or bright-dim (a '0' bit is dimmed to --flash-dim of the light, every LED stays visible); "
+                    "default off.",
+                    "mode", "off"});
+  parser.addOption({"flash-dim", "Bright-dim flashing: a '0' bit's share of the light, 0.05-0.9 (default 0.3).", "fraction",
+                    "0.3"});
   parser.addOption({"fish", "Fish or jellyfish drifting through the view, 0-1000 (default 0; placed by --seed).", "n", "0"});
   parser.addOption({"camera", "camera.json (default: the default configuration's default_models.camera).", "file"});
   parser.addOption({"uuv", "uuv.json (default: the default configuration's default_models.uuv).", "file"});
@@ -178,6 +209,7 @@ int runSimulateCommand(const QStringList& arguments) {
     }
   }
   if (parser.isSet("clutter-structures")) options.scenario_options.clutter_structures = true;
+  if (!parseFlashing(parser, options.scenario_options)) return 2;
   if (!parseImageEffectsOptions(parser, options.image_effects)) return 2;
   if (parser.isSet("rig")) {
     for (const char* excluded : {"camera", "error-budget"}) {

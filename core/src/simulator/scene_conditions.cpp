@@ -3,6 +3,7 @@
 #include <cmath>
 #include <utility>
 
+#include "docksight/uuv_model.hpp"
 #include "led_emission.hpp"
 
 namespace docksight::core {
@@ -82,6 +83,7 @@ std::optional<std::string> SceneConditions::validate(std::size_t led_count) cons
   if (!led_enabled.empty() && led_enabled.size() != led_count) return "led_enabled must have one value per LED";
   if (!finiteIn(viewing_angle_deg, 10.0, 170.0)) return "viewing_angle_deg must be between 10 and 170 deg";
   if (!finiteIn(led_flux_scale, 1.0, 1000.0)) return "led_flux_scale must be between 1 and 1000";
+  if (!finiteIn(flash_dim_fraction, 0.0, 1.0)) return "flash_dim_fraction must be between 0 and 1";
   if (bit_depth != 8 && bit_depth != 12 && bit_depth != 16) return "bit_depth must be 8, 12 or 16";
   for (std::size_t k = 0; k < 3; ++k) {
     if (!finiteIn(water_colour.attenuation_factor_bgr[k], 0.0, 20.0))
@@ -112,6 +114,11 @@ std::optional<std::string> SceneConditions::validate(std::size_t led_count) cons
 double SceneConditions::currentOf_ma(std::size_t index) const {
   if (index < led_current_ma_per_led.size()) return led_current_ma_per_led[index];
   return led_current_ma;
+}
+
+double SceneConditions::flashShareOf(const Led& led, long long frame_index) const {
+  if (!flashing || led.isOnInFrame(frame_index)) return 1.0;
+  return flash_dim_fraction;
 }
 
 bool SceneConditions::enabledOf(std::size_t index) const {

@@ -141,8 +141,8 @@ struct SceneRenderer::Impl final {
       appearance.in_front = true;
       appearance.pixel = *pixel;
     }
-    appearance.lit = conditions.enabledOf(index) && conditions.currentOf_ma(index) > 0.0 &&
-                     (!conditions.flashing || led.isOnInFrame(static_cast<long long>(request.frame_index)));
+    appearance.flash_share = conditions.flashShareOf(led, static_cast<long long>(request.frame_index));
+    appearance.lit = conditions.enabledOf(index) && conditions.currentOf_ma(index) > 0.0 && appearance.flash_share > 0.0;
     appearance.emitting_towards_camera = appearance.off_axis_angle_rad < 0.5 * std::numbers::pi;
     appearance.occlusion_depth_m = occlusionDepth_m(request.pose, uuv.hull, led);
     appearance.halo_fraction = edgeGlowFraction(appearance.occlusion_depth_m);
@@ -184,6 +184,7 @@ struct SceneRenderer::Impl final {
     if (!a.in_front || !a.lit || !a.emitting_towards_camera || !(a.range_m > 0.0)) return light;
     double flux = ledFlux_lm(conditions.currentOf_ma(index)) * colourSignalFactor(led.colour);
     if (conditions.led_flux_scale != 1.0) flux *= conditions.led_flux_scale;
+    flux *= a.flash_share;
     const auto [share, attenuation_per_m] = channelShareAndAttenuation(led.colour, conditions, ch);
     flux *= share;
     const double intensity = ledIntensity_cd(flux, patternExponent(degToRad(conditions.viewing_angle_deg)),
@@ -440,7 +441,8 @@ Result<Frame> SceneRenderer::render(const RenderRequest& request) {
       if (!look.lit || !(s.reflection_fraction > 0.0)) continue;
       // The share of the LED's light its housing spills onto the interior beside it, spread
       // over the spot as a diffuse (Lambertian) surface: L = M / pi.
-      const double flux = ledFlux_lm(conditions.currentOf_ma(i)) * colourSignalFactor(led.colour) * conditions.led_flux_scale;
+      const double flux = ledFlux_lm(conditions.currentOf_ma(i)) * colourSignalFactor(led.colour) *
+                          conditions.led_flux_scale * look.flash_share;
       ReflectionSpot spot;
       spot.centre_body_m = DockStructures::reflectionCentre_body_m(s, led.position_m);
       spot.radiance_nit = s.reflection_fraction * flux /

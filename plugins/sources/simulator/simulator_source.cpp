@@ -53,6 +53,7 @@ const core::ParameterBinder<SimulatorSettings>& simulatorParameterBinder() {
                                                 {"current_drift_mps", &S::current_drift_mps},
                                                 {"sun_glare", &S::sun_glare},
                                                 {"flashing", &S::flashing},
+                                                {"flash_dim_fraction", &S::flash_dim_fraction},
                                                 {"clutter_structures", &S::clutter_structures},
                                                 {"motion_blur", &S::motion_blur},
                                                 {"prnu_fraction", &S::prnu_fraction},
@@ -111,6 +112,7 @@ core::ScenarioOptions SimulatorSource::scenarioOptions() const {
   options.approach_speed_mps = overrideOf(settings_.approach_speed_mps);
   if (settings_.sun_glare) options.sun_glare = true;
   if (settings_.flashing) options.flashing = true;
+  options.flash_dim_fraction = settings_.flash_dim_fraction;
   if (settings_.clutter_structures) options.clutter_structures = true;
   return options;
 }

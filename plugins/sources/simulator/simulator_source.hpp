@@ -51,6 +51,7 @@ struct SimulatorSettings final {
   double current_drift_mps{};
   bool sun_glare{};
   bool flashing{};
+  double flash_dim_fraction{};
   bool clutter_structures{};
   bool motion_blur{};
   double prnu_fraction{};

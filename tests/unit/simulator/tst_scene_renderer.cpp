@@ -221,6 +221,31 @@ class TestSceneRenderer final : public QObject {
     }
   }
 
+  // Bright/dim keying: every LED stays visible and a '0' bit carries the dim share of the light.
+  void brightDimFlashingDimsTheZeroBits() {
+    RenderRequest request = simtest::noseOnRequest(6.0);
+    request.conditions.noise = false;
+    request.conditions.flashing = true;
+    request.conditions.flash_dim_fraction = 0.3;
+    const Led& nose = renderer_.uuv().leds[0];
+    const std::string& code = nose.flash_code;
+    QVERIFY(code.find('0') != std::string::npos && code.find('1') != std::string::npos);
+    request.exposure_us = 0.5 * renderer_.autoExposure_us(request);
+    std::optional<double> lit_sum;
+    std::optional<double> dim_sum;
+    for (std::uint64_t frame = 0; frame < code.size() && (!lit_sum || !dim_sum); ++frame) {
+      request.frame_index = frame;
+      const auto rendered = renderer_.render(request);
+      QVERIFY(rendered.isOk());
+      QVERIFY(rendered->truth->leds[0].visible);
+      const double sum = windowMean(rendered->image, rendered->truth->leds[0].pixel, 3);
+      (nose.isOnInFrame(static_cast<long long>(frame)) ? lit_sum : dim_sum) = sum;
+    }
+    QVERIFY(lit_sum && dim_sum);
+    QVERIFY2(*dim_sum < 0.7 * *lit_sum && *dim_sum > 0.05 * *lit_sum,
+             qPrintable(QString("lit %1, dim %2").arg(*lit_sum).arg(*dim_sum)));
+  }
+
   void switchesHideLeds() {
     RenderRequest request = simtest::noseOnRequest(6.0);
     request.conditions.noise = false;

@@ -64,6 +64,7 @@ struct ScenarioOptions final {
   std::optional<double> roll_offset_deg;    // UUV mounting roll offset (barge default 5.4)
   std::optional<bool> sun_glare;
   std::optional<bool> flashing;
+  std::optional<double> flash_dim_fraction; // flashing: a '0' bit's share of the light (0: off)
   std::optional<bool> clutter_structures;   // the bright structures (pool: on) behind the LEDs
   int distractor_count = 0;                 // fish / jellyfish drifting through the view
   int stray_light_count = 0;                // other lamps and their reflections, 0-50

@@ -19,6 +19,8 @@
 
 namespace docksight::core {
 
+struct Led;
+
 // Where a distractor is defined: directly in the image, or as a body in the water (camera axes)
 // that is projected, attenuated and blurred like the LEDs.
 enum class DistractorSpace { Image = 1, World };
@@ -130,6 +132,9 @@ struct SceneConditions final {
   bool leds_enabled = true;                  // master switch: false hides every LED
   std::vector<bool> led_enabled;             // empty, or one per UUV LED
   bool flashing = false;                     // LEDs follow their flash_code bit per frame
+  // How a flashing LED shows a '0' bit: 0 switches it off (on/off keying); a fraction 0..1 of
+  // its light dims it instead (bright/dim keying), so that every LED stays visible.
+  double flash_dim_fraction = 0.0;
   double viewing_angle_deg = 120.0;          // full angle at half intensity (XP-E: 115-130)
   // Each light's flux relative to one XP-E behind the UUV's potted housing (a dock's lights are
   // multi-emitter modules behind clear windows); 1 .. 1000.
@@ -151,6 +156,9 @@ struct SceneConditions final {
   // Current and enable state of LED `index` (resolving the per-LED lists).
   double currentOf_ma(std::size_t index) const;
   bool enabledOf(std::size_t index) const;
+  // The share of LED `led`'s light emitted in frame `frame_index`: 1, or under flashing its
+  // code bit's (1 for '1', flash_dim_fraction for '0').
+  double flashShareOf(const Led& led, long long frame_index) const;
 };
 
 }  // namespace docksight::core

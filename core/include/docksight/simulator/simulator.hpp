@@ -84,7 +84,8 @@ struct ImageEffects final {
 // How one LED appears in a frame (the renderer's own account, for tests and diagnostics).
 struct LedAppearance final {
   bool in_front = false;              // in front of the camera and projectable
-  bool lit = false;                   // enabled, current > 0 and its flash bit on
+  bool lit = false;                   // enabled, current > 0 and not flashed off
+  double flash_share = 1.0;           // share of its light in this frame (SceneConditions::flashShareOf)
   bool emitting_towards_camera = false;
   double occlusion_depth_m = 0.0;     // how far inside the hull the line of sight passes (>0: hidden)
   double halo_fraction = 1.0;         // share of the glow that still reaches the camera

@@ -18,6 +18,7 @@ SceneConditions applyOptions(SceneConditions base, const ScenarioOptions& option
   if (options.ambient_scale) base.ambient_scale = *options.ambient_scale;
   if (options.sun_glare) base.sun_glare = *options.sun_glare;
   if (options.flashing) base.flashing = *options.flashing;
+  if (options.flash_dim_fraction) base.flash_dim_fraction = *options.flash_dim_fraction;
   if (options.clutter_structures) {
     if (*options.clutter_structures && !base.structures.enabled) base.structures = clutterStructures(base);
     base.structures.enabled = *options.clutter_structures;
