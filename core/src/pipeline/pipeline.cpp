@@ -391,6 +391,7 @@ void Pipeline::runStages(const FramePtr& frame, FrameResult& result) {
   identification.detections = &result.detections;
   identification.candidates = identificationCandidates(result);
   identification.tracks = &result.tracks;
+  identification.followed_tracks = single_frame ? nullptr : &followed_tracks_;
   identification.prior_pose = priorPose();
   identification.sequence = !single_frame;
   result.identities = identification_->identify(std::move(identification), log);
@@ -481,6 +482,8 @@ void Pipeline::track(const Frame* frame, double frame_time_s, double applied_exp
   }
   result.state = tracked.state;
   result.tracks = tracked.tracks;
+  followed_tracks_ = tracked.tracks;
+  followed_tracks_.insert(followed_tracks_.end(), tracked.tentative_tracks.begin(), tracked.tentative_tracks.end());
   result.blob_area_px = tracked.blob_area_px;
   result.exposure_band_low_px = tracker_->exposureController().targetLowAreaPx();
   result.exposure_band_high_px = tracker_->exposureController().targetHighAreaPx();
@@ -529,10 +532,10 @@ ModelFit Pipeline::fitModel(const Frame* frame, const FrameResult& result, const
   identification.detections = &result.detections;
   identification.candidates = candidates;
   identification.tracks = &kNoTracks;
-  identification.sequence = true;
+  // A trial: it must not bias the next attempt nor touch the sequence history a decoder keeps
+  // (a successful fit is identified again in Tracking).
+  identification.sequence = false;
   const std::vector<LedIdentity> identities = identification_->identify(std::move(identification), log);
-  // A failed attempt must not bias the next; a successful one is identified again in Tracking.
-  identification_->reset();
   ModelFit fit;
   const std::optional<PoseSolution> solution = solving_->solve(result.detections, identities, std::nullopt, log);
   if (!solution || !solution->valid || solution->homing_only) return fit;

@@ -27,10 +27,16 @@ struct IdentifierInput final {
   // identifier is called on every frame, so that a decoder sees an LED's off frames too.
   std::vector<std::size_t> candidates;
   const std::vector<Track>* tracks = nullptr;          // confirmed tracks point into detections
+  // Every track the tracker follows this frame, confirmed or tentative, seen (detection_index
+  // into detections) or missed (-1), in every tracker state: a decoder builds each LED's on/off
+  // and brightness history from these, from its first sighting on. Null when no tracker runs.
+  const std::vector<Track>* followed_tracks = nullptr;
   const UuvModel* uuv = nullptr;
   const CameraModel* camera = nullptr;
   std::optional<Pose> prior_pose;                      // previous or predicted pose
-  // The frames follow one another (the tracker runs); false for a frame identified on its own.
+  // The frames follow one another (the tracker runs); false for a frame identified on its own,
+  // or for a trial fit of some detections (the tracker's model fit in Acquiring): such a call
+  // must leave the identifier's sequence history as it was.
   bool sequence = true;
 };
 

@@ -185,6 +185,7 @@ class Pipeline final {
   SourceCapabilities capabilities_;
   cv::Mat ignore_mask_;
   std::vector<cv::Rect> next_regions_;
+  std::vector<Track> followed_tracks_;  // this frame's tracks, confirmed and tentative (IdentifierInput)
   ExposureMode exposure_mode_ = ExposureMode::Auto;
   SourceCommands pending_;
   std::optional<double> manual_exposure_us_;
