@@ -1,2 +1,3 @@
 # One folder per identifier plugin.
 add_subdirectory(geometry)
+add_subdirectory(flashing)

@@ -5,3 +5,5 @@ if(TARGET bench_solvers)
 endif()
 docksight_add_benchmark(bench_identification SOURCES bench_identification.cpp LIBRARIES docksight_geometry_identifier)
 docksight_add_benchmark(bench_multi_camera SOURCES bench_multi_camera.cpp)
+docksight_add_benchmark(bench_flash_identification SOURCES bench_flash_identification.cpp
+  LIBRARIES docksight_flashing_identifier)
