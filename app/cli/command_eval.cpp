@@ -1,8 +1,10 @@
 // docksight-cli eval: the pipeline on a sequence with truth.csv, scored against the truth as
 // the report scores its barge trials (Table 1, Figures 41-44).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include <QCommandLineParser>
 #include <QJsonArray>
@@ -42,6 +44,10 @@ struct DetectionScore {
   std::size_t not_at_led = 0;  // of those, near no visible LED
   std::size_t frames_ambiguous = 0;
   std::size_t frames_unidentified = 0;
+  // Flash codes: the frame (count from the first) the LEDs came into view and the first frame
+  // a code named one.
+  std::optional<std::size_t> first_visible_frame;
+  std::optional<std::size_t> first_flash_lock_frame;
 
   void add(const core::FrameResult& result, double radius_px) {
     if (!result.frame || !result.frame->truth) return;
@@ -88,6 +94,11 @@ struct DetectionScore {
       identified_right += right;
       right_here += right;
     }
+    const bool any_visible = std::any_of(truth.leds.begin(), truth.leds.end(), [](const core::LedTruth& led) { return led.visible; });
+    if (any_visible && !first_visible_frame) first_visible_frame = frames - 1;
+    const bool flash_named = std::any_of(result.identities.begin(), result.identities.end(),
+                                         [](const core::LedIdentity& identity) { return identity.method == "flash code"; });
+    if (flash_named && !first_flash_lock_frame) first_flash_lock_frame = frames - 1;
     if (result.identities.empty()) ++frames_unidentified;
     else if (ambiguous) ++frames_ambiguous;
     else if (right_here == result.identities.size()) ++frames_all_right;
@@ -97,7 +108,19 @@ struct DetectionScore {
 
   static double ratio(std::size_t a, std::size_t b) { return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0; }
 
+  // Frames from the LEDs coming into view to the first flash-code identity; empty without one.
+  std::optional<std::size_t> framesToFirstFlashLock() const {
+    if (!first_flash_lock_frame) return std::nullopt;
+    return *first_flash_lock_frame - std::min(*first_flash_lock_frame, first_visible_frame.value_or(0));
+  }
+
   QJsonObject toJson() const {
+    QJsonObject json = baseJson();
+    if (const auto lock = framesToFirstFlashLock()) json.insert("frames_to_first_flash_lock", static_cast<qint64>(*lock));
+    return json;
+  }
+
+  QJsonObject baseJson() const {
     return QJsonObject{{"frames", static_cast<qint64>(frames)},
                        {"visible_leds", static_cast<qint64>(visible_leds)},
                        {"recall_any_detection", ratio(found_any, visible_leds)},
@@ -274,6 +297,8 @@ int runEvalCommand(const QStringList& arguments) {
               detection_json.value("frames_wrong_identity_invalid_pose").toDouble(),
               detection_json.value("frames_ambiguous").toDouble(),
               detection_json.value("frames_unidentified").toDouble());
+  if (const auto lock = detection.framesToFirstFlashLock())
+    std::printf("Flash codes: first LED named by its code %zu frames after the LEDs came into view\n", *lock);
   std::printf("Speed: %.1f frames per second (whole pipeline including PNG decoding, one thread)\n", fps);
 
   if (parser.isSet("json")) {

@@ -2,7 +2,7 @@
 find_package(OpenCV 4.6 REQUIRED COMPONENTS videoio)
 docksight_add_qtest(tst_cli SOURCES tst_cli.cpp LIBRARIES opencv_videoio)
 add_dependencies(tst_cli docksight-cli docksight_fixture_plugins docksight_detector_threshold
-  docksight_detector_gradient docksight_identifier_geometry docksight_solver_watt_lsq docksight_source_simulator
+  docksight_detector_gradient docksight_identifier_geometry docksight_identifier_flashing docksight_solver_watt_lsq docksight_source_simulator
   docksight_source_sequence docksight_source_video)
 
 # docksight-cli calibrate on a simulated world whose truth differs from the believed models.

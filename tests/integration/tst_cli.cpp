@@ -37,6 +37,7 @@ class TestCli final : public QObject {
   void simulateWithAnErrorBudget();
   void simulateTakesImageEffects();
   void simulateAddsStrayLightsAndFish();
+  void ringIsAmbiguousByGeometryAndNamedByFlashCodes();
   void simulateRefusesBadImageEffects_data();
   void simulateRefusesBadImageEffects();
   void evalScoresASequence();
@@ -200,6 +201,40 @@ void TestCli::simulateAddsStrayLightsAndFish() {
   QVERIFY(cv::countNonZero(cv::abs(with - without) > 20) > 4);
 }
 
+// A ring of LEDs looks the same rolled by any multiple of 45 deg: geometry, with no attitude
+// assumed, reports every identified frame ambiguous; the same frames with bright/dim flash codes
+// are named by the "flashing" identifier, right and unambiguous, once a code's window is full.
+void TestCli::ringIsAmbiguousByGeometryAndNamedByFlashCodes() {
+  const QString dir = work_.filePath("flashing-ring");
+  const Run simulated = runCli({"simulate", "--scenario", "static", "--frames", "70", "--seed", "3", "--uuv",
+                                DOCKSIGHT_RESOURCE_DIR "/models/dock-ring-8white-flashing.json", "--flashing",
+                                "bright-dim", "--out", dir});
+  QVERIFY2(simulated.exit_code == 0, simulated.err.constData());
+  const auto identification = [&](const QStringList& options) {
+    const QString json = work_.filePath("flashing-ring-eval.json");
+    const Run run = runCli(QStringList{"eval", "--input", dir, "--tracking", "--json", json} + options);
+    if (run.exit_code != 0) qWarning("%s", run.err.constData());
+    QFile file(json);
+    if (!file.open(QIODevice::ReadOnly)) return QJsonObject{};
+    return QJsonDocument::fromJson(file.readAll()).object().value("detection").toObject();
+  };
+  const QJsonObject geometry = identification({"--identifier", "geometry", "--set", "geometry.max_roll_deg=180", "--set",
+                                               "geometry.max_pitch_deg=90", "--set", "geometry.max_yaw_offset_deg=180",
+                                               "--set", "geometry.attitude_sigma_deg=0"});
+  QVERIFY(!geometry.isEmpty());
+  QVERIFY2(geometry.value("frames_ambiguous").toDouble() > 0.2, "the symmetric ring was not reported ambiguous");
+  QCOMPARE(geometry.value("frames_all_identities_right").toDouble(), 0.0);
+  QCOMPARE(geometry.value("frames_wrong_identity_valid_pose").toDouble(), 0.0);
+
+  const QJsonObject flashing = identification({"--identifier", "flashing"});
+  QVERIFY(!flashing.isEmpty());
+  QVERIFY2(flashing.value("frames_all_identities_right").toDouble() > 0.2, "the codes named no frame's LEDs");
+  QCOMPARE(flashing.value("frames_ambiguous").toDouble(), 0.0);
+  QCOMPARE(flashing.value("frames_wrong_identity_valid_pose").toDouble(), 0.0);
+  QCOMPARE(flashing.value("frames_wrong_identity_invalid_pose").toDouble(), 0.0);
+  QVERIFY(flashing.contains("frames_to_first_flash_lock"));
+}
+
 void TestCli::simulateRefusesBadImageEffects_data() {
   QTest::addColumn<QStringList>("options");
   QTest::addColumn<QString>("reason");
@@ -213,6 +248,9 @@ void TestCli::simulateRefusesBadImageEffects_data() {
   QTest::newRow("51 distractors") << QStringList{"--distractors", "51"} << "--distractors must be a whole number from 0 to 50";
   QTest::newRow("distractors abc") << QStringList{"--distractors", "abc"} << "--distractors must be a whole number";
   QTest::newRow("fish -1") << QStringList{"--fish", "-1"} << "--fish must be a whole number from 0 to 1000";
+  QTest::newRow("flashing blink") << QStringList{"--flashing", "blink"} << "--flashing must be off, on-off or bright-dim";
+  QTest::newRow("flash dim 1") << QStringList{"--flashing", "bright-dim", "--flash-dim", "1"} << "--flash-dim must be a number from 0.05 to 0.9";
+  QTest::newRow("flash dim on-off") << QStringList{"--flashing", "on-off", "--flash-dim", "0.5"} << "--flash-dim applies to --flashing bright-dim only";
 }
 
 void TestCli::simulateRefusesBadImageEffects() {
