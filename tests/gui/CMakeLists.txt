@@ -16,6 +16,10 @@ add_dependencies(tst_configuration_menu docksight_source_simulator docksight_det
 add_dependencies(tst_window_persistence docksight_source_simulator docksight_detector_threshold
                  docksight_detector_gradient)
 add_dependencies(tst_operator_cues docksight_detector_threshold docksight_detector_gradient)
+# Plugins > Identifier swaps the identifier of a running simulator session.
+docksight_add_qtest(tst_identifier_swap SOURCES tst_identifier_swap.cpp LIBRARIES docksight::ui LABELS gui)
+add_dependencies(tst_identifier_swap docksight_source_simulator docksight_detector_threshold
+  docksight_detector_gradient docksight_identifier_geometry docksight_identifier_flashing docksight_solver_watt_lsq)
 # The parameter panel builds an editor for a parameter the fixture plugin declares only in its metadata.
 target_compile_definitions(tst_parameter_panel PRIVATE DOCKSIGHT_FIXTURE_PLUGIN_DIR="${DOCKSIGHT_FIXTURE_PLUGIN_DIR}")
 add_dependencies(tst_parameter_panel docksight_fixture_plugins)
