@@ -1,3 +1,4 @@
 # One folder per identifier plugin.
 add_subdirectory(geometry)
 add_subdirectory(flashing)
+add_subdirectory(colour)

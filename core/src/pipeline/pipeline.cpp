@@ -21,6 +21,29 @@
 
 namespace docksight::core {
 
+namespace {
+
+// The colours an identifier may use: of the candidates and the followed tracks' detections, on
+// colour frames only.
+std::vector<std::optional<BlobColour>> blobColours(const Frame& frame, const std::vector<Detection>& detections,
+                                                   const std::vector<std::size_t>& candidates,
+                                                   const std::vector<Track>* followed) {
+  std::vector<std::optional<BlobColour>> colours;
+  if (frame.image.channels() != 3) return colours;
+  colours.resize(detections.size());
+  const auto measure = [&](std::size_t index) {
+    if (index < detections.size() && !colours[index])
+      colours[index] = measureBlobColour(frame.image, detections[index], frame.fullScale());
+  };
+  for (std::size_t index : candidates) measure(index);
+  if (followed)
+    for (const Track& track : *followed)
+      if (track.detection_index >= 0) measure(static_cast<std::size_t>(track.detection_index));
+  return colours;
+}
+
+}  // namespace
+
 std::string toString(ExposureMode mode) { return mode == ExposureMode::Auto ? "auto" : "manual"; }
 
 Pipeline::Pipeline(PipelineComponents components)
@@ -392,6 +415,8 @@ void Pipeline::runStages(const FramePtr& frame, FrameResult& result) {
   identification.candidates = identificationCandidates(result);
   identification.tracks = &result.tracks;
   identification.followed_tracks = single_frame ? nullptr : &followed_tracks_;
+  identification.colours = blobColours(*frame, result.detections, identification.candidates,
+                                       identification.followed_tracks);
   identification.prior_pose = priorPose();
   identification.sequence = !single_frame;
   result.identities = identification_->identify(std::move(identification), log);
@@ -531,6 +556,7 @@ ModelFit Pipeline::fitModel(const Frame* frame, const FrameResult& result, const
   identification.frame = frame;
   identification.detections = &result.detections;
   identification.candidates = candidates;
+  if (frame) identification.colours = blobColours(*frame, result.detections, candidates, nullptr);
   identification.tracks = &kNoTracks;
   // A trial: it must not bias the next attempt nor touch the sequence history a decoder keeps
   // (a successful fit is identified again in Tracking).

@@ -8,6 +8,7 @@
 
 #include "docksight/camera_model.hpp"
 #include "docksight/detection.hpp"
+#include "docksight/detection/blob_colour.hpp"
 #include "docksight/frame.hpp"
 #include "docksight/frame_result.hpp"
 #include "docksight/interfaces/plugin_context.hpp"
@@ -31,6 +32,9 @@ struct IdentifierInput final {
   // into detections) or missed (-1), in every tracker state: a decoder builds each LED's on/off
   // and brightness history from these, from its first sighting on. Null when no tracker runs.
   const std::vector<Track>* followed_tracks = nullptr;
+  // On colour frames, per detection (same indices) its colour, measured for the candidates and
+  // the followed tracks' detections (empty elsewhere); an empty vector on mono frames.
+  std::vector<std::optional<BlobColour>> colours;
   const UuvModel* uuv = nullptr;
   const CameraModel* camera = nullptr;
   std::optional<Pose> prior_pose;                      // previous or predicted pose
