@@ -12,7 +12,14 @@ cd "$source_dir" || exit 2
 ids() {  # every "id": "..." value of the given JSON files
   grep -ho '"id"[[:space:]]*:[[:space:]]*"[^"]*"' "$@" | sed 's/.*"\([^"]*\)"$/\1/' | sort -u
 }
-mapfile -t plugin_ids < <(ids plugins/*/*/metadata.json)
+# A plugin id that is also a field name of the model files or of plugin metadata ("colour":
+# the colour identifier, an LED's colour, a hint) is a word of those formats there, not the
+# plugin: core may read and write its own formats.
+keys() {  # every key of the given JSON files
+  grep -ho '"[A-Za-z_][A-Za-z0-9_]*"[[:space:]]*:' "$@" | sed 's/^"\([^"]*\)".*/\1/' | sort -u
+}
+mapfile -t plugin_ids < <(ids plugins/*/*/metadata.json |
+  grep -v -x -F -f <(keys resources/models/*.json plugins/*/*/metadata.json))
 mapfile -t led_ids < <(ids resources/models/*.json | grep -v -x -F -f <(printf '%s\n' "${plugin_ids[@]}"))
 if [ "${#plugin_ids[@]}" -lt 5 ] || [ "${#led_ids[@]}" -lt 1 ]; then
   echo "check_no_plugin_names: found ${#plugin_ids[@]} plugin ids and ${#led_ids[@]} LED ids; expected more" >&2
