@@ -71,6 +71,21 @@ void observeFrame(FlashDecoder& decoder, long long frame, double time_s, const s
 
 std::vector<std::size_t> allLeds() { return {0, 1, 2, 3, 4}; }
 
+// The identifier's input for one frame of `scene` at `frame` (0.1 s apart): every track
+// confirmed, followed and a candidate.
+core::IdentifierInput inputFor(Scene& scene, long long frame, core::Frame& frame_data, const core::UuvModel& uuv) {
+  frame_data.timestamp_ns = frame * 100'000'000;
+  frame_data.exposure_us = 1000.0;
+  core::IdentifierInput input;
+  input.frame = &frame_data;
+  input.detections = &scene.detections;
+  input.tracks = &scene.tracks;
+  input.followed_tracks = &scene.tracks;
+  input.uuv = &uuv;
+  for (const auto& track : scene.tracks) input.candidates.push_back(static_cast<std::size_t>(track.detection_index));
+  return input;
+}
+
 }  // namespace
 
 class TestFlashDecoder : public QObject {
@@ -253,16 +268,7 @@ class TestFlashDecoder : public QObject {
     std::vector<core::LedIdentity> identities;
     for (long long frame = 0; frame < 30; ++frame) {
       Scene scene = sceneAt(frame, leds, Keying::BrightDim, 1.0, codes);
-      frame_data.timestamp_ns = frame * 100'000'000;
-      frame_data.exposure_us = 1000.0;
-      core::IdentifierInput input;
-      input.frame = &frame_data;
-      input.detections = &scene.detections;
-      input.tracks = &scene.tracks;
-      input.followed_tracks = &scene.tracks;
-      input.uuv = &uuv.value();
-      for (const auto& track : scene.tracks) input.candidates.push_back(static_cast<std::size_t>(track.detection_index));
-      auto result = identifier.identify(input);
+      auto result = identifier.identify(inputFor(scene, frame, frame_data, uuv.value()));
       QVERIFY2(result.isOk(), result.isOk() ? "" : result.error().c_str());
       identities = result.value();
       if (frame < 11) QVERIFY(identities.empty());
@@ -300,13 +306,7 @@ class TestFlashDecoder : public QObject {
     core::Frame frame_data;
     for (long long frame = 0; frame < 20; ++frame) {
       Scene scene = sceneAt(frame, allLeds(), Keying::BrightDim);
-      frame_data.timestamp_ns = frame * 100'000'000;
-      core::IdentifierInput input;
-      input.frame = &frame_data;
-      input.detections = &scene.detections;
-      input.tracks = &scene.tracks;
-      input.followed_tracks = &scene.tracks;
-      input.uuv = &uuv.value();
+      core::IdentifierInput input = inputFor(scene, frame, frame_data, uuv.value());
       input.sequence = frame % 2 == 0;  // every other call a trial
       const auto before = identifier.decoder().bits(10);
       QVERIFY(identifier.identify(input).isOk());
