@@ -66,6 +66,7 @@ docksight_add_gl_test(tst_console_screenshot SOURCES tst_console_screenshot.cpp
 # apply, and every other test keeps leak checking.
 if(DOCKSIGHT_SANITIZE)
   foreach(test tst_main_window tst_manual_docking_panel tst_recording_replay tst_manual_run_recording tst_configuration_menu tst_window_persistence tst_operator_cues
+               tst_identifier_swap
                tst_scene_view tst_console_screenshot)
     set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT
       "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:detect_odr_violation=0")
