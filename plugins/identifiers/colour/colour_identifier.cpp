@@ -1,6 +1,7 @@
 #include "colour_identifier.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "plugin_metadata.hpp"
 
@@ -69,8 +70,10 @@ core::Result<std::vector<core::LedIdentity>> ColourIdentifier::identify(const co
     if (candidate < input.colours.size() && input.colours[candidate])
       if (const auto chroma = logChromaticity(input.colours[candidate]->mean_bgr)) observed.push_back(*chroma);
   }
-  ColourClassifier trial = classifier_;
-  ColourClassifier& classifier = input.sequence ? classifier_ : trial;
+  // A trial fit or a frame on its own works on a copy, so that the followed tint is untouched.
+  std::optional<ColourClassifier> trial;
+  if (!input.sequence) trial = classifier_;
+  ColourClassifier& classifier = trial ? *trial : classifier_;
   if (settings_.learn_water) {
     bool ambiguous = false;
     const auto fitted = classifier.fitTint(observed, &ambiguous);

@@ -66,12 +66,7 @@ std::size_t FlashDecoder::windowFor(const core::CodeSet& codes) {
 }
 
 core::Status FlashDecoder::configure(const std::vector<std::string>& codes, const FlashDecoderSettings& settings) {
-  const bool same_settings = settings.window_frames == settings_.window_frames &&
-                             settings.max_bit_errors == settings_.max_bit_errors &&
-                             settings.min_margin_bits == settings_.min_margin_bits &&
-                             settings.min_contrast == settings_.min_contrast &&
-                             settings.max_gap_frames == settings_.max_gap_frames;
-  if (codes == codes_ && same_settings && window_ > 0) return core::Status::ok();
+  if (codes == codes_ && settings == settings_ && window_ > 0) return core::Status::ok();
   auto described = core::describeCodeSet(codes);
   if (!described) return core::Status::error("flash codes: " + described.error());
   const std::size_t length = codes.front().size();
@@ -135,8 +130,11 @@ void FlashDecoder::observe(double frame_time_s, double exposure_us, const std::v
   std::vector<History> next;
   next.reserve(tracks.size());
   for (const core::Track& track : tracks) {
+    // The track's history moves on to this frame (histories_ is replaced below).
     History history;
-    if (const History* known = historyOf(track.id)) history = *known;
+    const auto known = std::find_if(histories_.begin(), histories_.end(),
+                                    [&](const History& h) { return h.track_id == track.id; });
+    if (known != histories_.end()) history = std::move(*known);
     history.track_id = track.id;
     for (std::size_t k = 0; k < dropped && !history.samples.empty(); ++k) push(history, FlashSample{});
     FlashSample sample;

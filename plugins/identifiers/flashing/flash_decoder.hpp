@@ -33,6 +33,7 @@ struct FlashDecoderSettings final {
   int min_margin_bits = 2;      // the next LED's code must disagree in this many more frames
   double min_contrast = 1.6;    // bright/dim: bright over dim flux for the levels to count
   int max_gap_frames = 3;       // dropped frames in a row bridged; more restart the histories
+  bool operator==(const FlashDecoderSettings&) const = default;
 };
 
 // One frame of a track: seen (and its flux), followed but not seen, or unknown (dropped).
