@@ -44,6 +44,12 @@ struct DetectionScore {
   std::size_t not_at_led = 0;  // of those, near no visible LED
   std::size_t frames_ambiguous = 0;
   std::size_t frames_unidentified = 0;
+  // The same outcomes by how many LEDs the frame shows (truth): 3, and 4 or more, the rows of
+  // the identification goals.
+  struct Outcomes final {
+    std::size_t frames = 0, all_right = 0, wrong_valid = 0, wrong_invalid = 0, ambiguous = 0, unidentified = 0;
+  };
+  Outcomes three_visible, four_or_more_visible;
   // Flash codes: the frame (count from the first) the LEDs came into view and the first frame
   // a code named one.
   std::optional<std::size_t> first_visible_frame;
@@ -99,11 +105,28 @@ struct DetectionScore {
     const bool flash_named = std::any_of(result.identities.begin(), result.identities.end(),
                                          [](const core::LedIdentity& identity) { return identity.method == "flash code"; });
     if (flash_named && !first_flash_lock_frame) first_flash_lock_frame = frames - 1;
-    if (result.identities.empty()) ++frames_unidentified;
-    else if (ambiguous) ++frames_ambiguous;
-    else if (right_here == result.identities.size()) ++frames_all_right;
-    else if (result.measurement && result.measurement->valid) ++frames_wrong_valid;
-    else ++frames_wrong_invalid;
+    const std::size_t visible_here = static_cast<std::size_t>(
+        std::count_if(truth.leds.begin(), truth.leds.end(), [](const core::LedTruth& led) { return led.visible; }));
+    Outcomes* by_visible = visible_here >= 4 ? &four_or_more_visible : visible_here == 3 ? &three_visible : nullptr;
+    if (by_visible) ++by_visible->frames;
+    const auto tally = [&](std::size_t& overall, std::size_t Outcomes::*member) {
+      ++overall;
+      if (by_visible) ++(by_visible->*member);
+    };
+    if (result.identities.empty()) tally(frames_unidentified, &Outcomes::unidentified);
+    else if (ambiguous) tally(frames_ambiguous, &Outcomes::ambiguous);
+    else if (right_here == result.identities.size()) tally(frames_all_right, &Outcomes::all_right);
+    else if (result.measurement && result.measurement->valid) tally(frames_wrong_valid, &Outcomes::wrong_valid);
+    else tally(frames_wrong_invalid, &Outcomes::wrong_invalid);
+  }
+
+  static QJsonObject outcomesJson(const Outcomes& o) {
+    return QJsonObject{{"frames", static_cast<qint64>(o.frames)},
+                       {"all_identities_right", ratio(o.all_right, o.frames)},
+                       {"wrong_identity_valid_pose", ratio(o.wrong_valid, o.frames)},
+                       {"wrong_identity_invalid_pose", ratio(o.wrong_invalid, o.frames)},
+                       {"ambiguous", ratio(o.ambiguous, o.frames)},
+                       {"unidentified", ratio(o.unidentified, o.frames)}};
   }
 
   static double ratio(std::size_t a, std::size_t b) { return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0; }
@@ -117,6 +140,8 @@ struct DetectionScore {
   QJsonObject toJson() const {
     QJsonObject json = baseJson();
     if (const auto lock = framesToFirstFlashLock()) json.insert("frames_to_first_flash_lock", static_cast<qint64>(*lock));
+    json.insert("frames_by_visible_leds",
+                QJsonObject{{"3", outcomesJson(three_visible)}, {"4+", outcomesJson(four_or_more_visible)}});
     return json;
   }
 
@@ -297,6 +322,15 @@ int runEvalCommand(const QStringList& arguments) {
               detection_json.value("frames_wrong_identity_invalid_pose").toDouble(),
               detection_json.value("frames_ambiguous").toDouble(),
               detection_json.value("frames_unidentified").toDouble());
+  const QJsonObject by_visible = detection_json.value("frames_by_visible_leds").toObject();
+  for (const char* row : {"4+", "3"}) {
+    const QJsonObject o = by_visible.value(row).toObject();
+    std::printf("  with %s LEDs visible (%lld frames): all right %.4f, wrong with a valid pose %.4f, with no valid pose "
+                "%.4f, ambiguous %.4f, unidentified %.4f\n",
+                row, static_cast<long long>(o.value("frames").toInteger()), o.value("all_identities_right").toDouble(),
+                o.value("wrong_identity_valid_pose").toDouble(), o.value("wrong_identity_invalid_pose").toDouble(),
+                o.value("ambiguous").toDouble(), o.value("unidentified").toDouble());
+  }
   if (const auto lock = detection.framesToFirstFlashLock())
     std::printf("Flash codes: first LED named by its code %zu frames after the LEDs came into view\n", *lock);
   std::printf("Speed: %.1f frames per second (whole pipeline including PNG decoding, one thread)\n", fps);

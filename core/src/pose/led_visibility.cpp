@@ -46,8 +46,14 @@ bool segmentMeetsCylinder(const Eigen::Vector3d& start, const Eigen::Vector3d& e
 
 PredictedLed predictLed(const Pose& pose, const Led& led, const Hull& hull, const CameraModel& camera,
                         const Eigen::Vector3d& camera_in_body_m, double margin_m, double image_margin_px) {
+  return predictLed(pose.rotation(), pose.position_m, led, hull, camera, camera_in_body_m, margin_m, image_margin_px);
+}
+
+PredictedLed predictLed(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& position_m, const Led& led,
+                        const Hull& hull, const CameraModel& camera, const Eigen::Vector3d& camera_in_body_m,
+                        double margin_m, double image_margin_px) {
   PredictedLed predicted;
-  const Eigen::Vector3d camera_point = pose.toCamera(led.position_m);
+  const Eigen::Vector3d camera_point = position_m + rotation * led.position_m;
   if (!(camera_point.x() > 0.0)) return predicted;
   predicted.pixel = camera.project(camera_point);
   if (!predicted.pixel || !predicted.pixel->allFinite()) {

@@ -225,9 +225,14 @@ Vector3 polishDepths(const Sides& s, Vector3 l) {
   Matrix3 j;
   Vector3 r = sideResiduals(s, l, &j);
   double r_norm = r.squaredNorm();
-  for (int step = 0; step < kNewtonSteps && r_norm > 0.0; ++step) {
-    const Eigen::PartialPivLU<Matrix3> lu(j);
-    const Vector3 delta = lu.solve(-r);
+  // The sides are normalised to at most 1: residuals at a few ulps are rounding, and further
+  // steps would only halve their way to no improvement.
+  constexpr double kRoundingResidual2 = 64.0 * std::numeric_limits<double>::epsilon() * std::numeric_limits<double>::epsilon();
+  for (int step = 0; step < kNewtonSteps && r_norm > kRoundingResidual2; ++step) {
+    // Cramer's rule through the adjugate: a 3x3 solve without a factorisation.
+    const double det = j.determinant();
+    if (!(std::abs(det) > 0.0)) break;
+    const Vector3 delta = adjugate(j) * (-r) / det;
     if (!delta.allFinite()) break;
     // Halve the step until it lowers the residual: near a double root, or with a thin
     // triangle, the Jacobian is nearly singular and the full step overshoots.

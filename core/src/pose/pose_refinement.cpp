@@ -129,6 +129,7 @@ RefinementResult refineRigPose(std::span<const RigView> views, const Pose& start
   result.chi_square = eq.chi_square;
   if (const auto rms = rigReprojectionRms_px(views, result.pose)) result.rms_px = *rms;
   if (!result.converged) result.message = "refinement: no convergence in " + std::to_string(options.max_iterations) + " iterations";
+  if (!options.estimate_covariance) return result;
   auto information = rigPoseInformation(views, result.pose);
   if (information) {
     auto covariance = covarianceFromInformation(information.value());

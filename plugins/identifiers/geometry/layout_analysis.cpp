@@ -50,12 +50,35 @@ Eigen::Matrix3d triangleFrame(const Eigen::Vector3d& a, const Eigen::Vector3d& b
   return f;
 }
 
+// Whether predictLed gives LED led_image[j] under the symmetric image of a pose what it gives
+// LED j under the pose: true without a hull (then only the image border decides), else when
+// the motion turns the hull's axis onto itself about the origin (the hull is symmetric end
+// for end) and carries each LED's axis onto its image's, each to the survey tolerance.
+bool keepsVisibility(const LayoutSymmetry& symmetry, const UuvModel& uuv, double tolerance_m) {
+  if (!(uuv.hull.length_m > 0.0) || !(uuv.hull.radius_m > 0.0)) return true;
+  const Eigen::Matrix3d& r = symmetry.motion.rotation;
+  if (symmetry.motion.position_m.norm() > tolerance_m) return false;
+  // The hull's ends may move sideways by the tolerance.
+  const Eigen::Vector3d axis_image = r * Eigen::Vector3d::UnitX();
+  if (Eigen::Vector2d(axis_image.y(), axis_image.z()).norm() * 0.5 * uuv.hull.length_m > tolerance_m) return false;
+  // An LED's line of sight starts a centimetre along its axis: a small turn of the axis moves
+  // that start by far less than the tolerance.
+  constexpr double kAxisTolerance_rad = 0.05;
+  const auto axis = [](const Led& led) {
+    return led.direction.norm() > 0.0 ? Eigen::Vector3d(led.direction.normalized()) : Eigen::Vector3d::UnitX();
+  };
+  for (std::size_t j = 0; j < uuv.leds.size(); ++j)
+    if ((r * axis(uuv.leds[j]) - axis(uuv.leds[symmetry.led_image[j]])).norm() > kAxisTolerance_rad) return false;
+  return true;
+}
+
 }  // namespace
 
 bool LayoutAnalysis::describes(const UuvModel& uuv, double tolerance_m) const {
   if (tolerance_m != symmetry_tolerance_m || uuv.leds.size() != positions_m.size()) return false;
+  if (uuv.hull.length_m != hull.length_m || uuv.hull.radius_m != hull.radius_m) return false;
   for (std::size_t j = 0; j < positions_m.size(); ++j)
-    if (uuv.leds[j].position_m != positions_m[j]) return false;
+    if (uuv.leds[j].position_m != positions_m[j] || uuv.leds[j].direction != directions[j]) return false;
   return true;
 }
 
@@ -67,9 +90,11 @@ Result<LayoutAnalysis> analyseLayout(const UuvModel& uuv, double symmetry_tolera
   if (!(symmetry_tolerance_m >= 0.0)) return Status::error("the symmetry tolerance must be non-negative");
   LayoutAnalysis analysis;
   analysis.symmetry_tolerance_m = symmetry_tolerance_m;
+  analysis.hull = uuv.hull;
   for (const Led& led : uuv.leds) {
     if (!led.position_m.allFinite()) return Status::error("LED '" + led.id + "' has a non-finite position");
     analysis.positions_m.push_back(led.position_m);
+    analysis.directions.push_back(led.direction);
   }
   const auto& p = analysis.positions_m;
 
@@ -136,6 +161,7 @@ Result<LayoutAnalysis> analyseLayout(const UuvModel& uuv, double symmetry_tolera
         std::vector<Eigen::Vector3d> images(n);
         for (std::size_t l = 0; l < n; ++l) images[l] = p[symmetry.led_image[l]];
         symmetry.motion = fitMotion(p, images);
+        symmetry.keeps_visibility = keepsVisibility(symmetry, uuv, side_tolerance_m);
         analysis.symmetries.push_back(std::move(symmetry));
       }
 

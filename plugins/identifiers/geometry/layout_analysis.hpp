@@ -21,6 +21,10 @@ namespace docksight::plugins::geometry {
 struct LayoutSymmetry final {
   std::vector<std::size_t> led_image;  // LED j is carried onto LED led_image[j]
   core::RigidTransform motion;         // body to body: motion * position(j) = position(led_image[j])
+  // The motion also carries the hull onto itself and each LED's axis onto its image's (or there
+  // is no hull to hide an LED): a symmetric image of a pose then predicts the same pixels and
+  // the same visibility, LEDs relabelled, and only its attitude and prior costs differ.
+  bool keeps_visibility = false;
 };
 
 struct LayoutAnalysis final {
@@ -29,7 +33,9 @@ struct LayoutAnalysis final {
   std::vector<LayoutSymmetry> symmetries;              // every symmetry but the identity
   double symmetry_tolerance_m = 0.0;
 
-  // True when this analysis was made of `uuv`'s layout with this tolerance.
+  core::Hull hull;                                     // the hull it was analysed with
+  std::vector<Eigen::Vector3d> directions;             // and each LED's axis
+  // True when this analysis was made of `uuv`'s layout (positions, axes, hull) with this tolerance.
   bool describes(const core::UuvModel& uuv, double symmetry_tolerance_m) const;
 };
 

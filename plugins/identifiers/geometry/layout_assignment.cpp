@@ -10,11 +10,14 @@
 #include <unordered_map>
 #include <utility>
 
+#include <Eigen/Cholesky>
+
 #include "docksight/pose/led_visibility.hpp"
 #include "docksight/pose/pose_consistency.hpp"
 #include "docksight/pose/p3p.hpp"
 #include "docksight/pose/pose_observations.hpp"
 #include "docksight/pose/pose_refinement.hpp"
+#include "docksight/pose/reprojection.hpp"
 #include "docksight/units.hpp"
 
 namespace docksight::plugins::geometry {
@@ -36,6 +39,7 @@ struct Hypothesis final {
   std::size_t missed = 0;  // LEDs predicted visible without a detection
   double cost = std::numeric_limits<double>::infinity();
   double prior_cost = 0.0;  // the part of `cost` the prior adds
+  double gate_px = 0.0;     // the matching gate at this pose
   // After refinement: the matched LEDs' chi-square at the pixel noise, and whether pixel noise
   // explains it (below its 99.9 % point).
   double fit_chi_square = std::numeric_limits<double>::infinity();
@@ -83,12 +87,21 @@ RigidTransform rigidOf(const Pose& pose) { return RigidTransform{pose.rotation()
 // detection costs gate_sigma^2, as if it lay at the gate.
 class HypothesisScorer final {
  public:
+  // `normalised` are the pixels' normalised coordinates.
   HypothesisScorer(const UuvModel& uuv, const CameraModel& camera, const LedAssignmentOptions& options,
-                   const std::vector<Eigen::Vector2d>& pixels, const std::optional<Pose>& prior,
-                   const std::vector<Eigen::Vector2d>& seen_px)
-      : uuv_(uuv), camera_(camera), options_(options), pixels_(pixels), prior_(prior), seen_px_(seen_px),
-        predicted_(uuv.leds.size()) {
+                   const std::vector<Eigen::Vector2d>& pixels, const std::vector<Eigen::Vector2d>& normalised,
+                   const std::optional<Pose>& prior, const std::vector<Eigen::Vector2d>& seen_px)
+      : uuv_(uuv), camera_(camera), options_(options), pixels_(pixels), normalised_(normalised), prior_(prior),
+        seen_px_(seen_px), predicted_(uuv.leds.size()) {
     pairs_.reserve(uuv.leds.size() * pixels.size());
+  }
+
+  // Whether poses differ in anything but their matching: an attitude window, a preference for
+  // a level attitude or a prior. Without any, a pose's symmetric images that keep visibility
+  // cost exactly what it does.
+  bool poseCostsMatter() const {
+    return options_.max_roll_deg < 180.0 || options_.max_pitch_deg < 90.0 || options_.max_yaw_offset_deg < 180.0 ||
+           options_.attitude_sigma_deg > 0.0 || (prior_ && options_.prior_tolerance > 0.0);
   }
 
   bool inAttitudeWindow(const Pose& pose) const {
@@ -98,22 +111,47 @@ class HypothesisScorer final {
                degToRad(options_.max_yaw_offset_deg);
   }
 
-  Hypothesis score(const Pose& pose, double gate_fraction) {
+  Hypothesis score(const Pose& pose, double gate_fraction) { return score(pose, pose.rotation(), gate_fraction); }
+
+  // `rotation` is pose.rotation(), when the caller has it.
+  Hypothesis score(const Pose& pose, const Eigen::Matrix3d& rotation, double gate_fraction) {
+    Hypothesis h = match(pose, rotation, gate_fraction);
+    addPoseCosts(h);
+    return h;
+  }
+
+  // The hypothesis of a symmetric image of the pose `root` was matched at, when the symmetry
+  // keeps visibility: the same detections on the relabelled LEDs, with the image's own
+  // attitude and prior costs. `root` is a result of match(), without those costs.
+  Hypothesis imageOf(const Hypothesis& root, const LayoutSymmetry& symmetry, const Pose& image_pose) const {
+    Hypothesis h = root;
+    h.pose = image_pose;
+    for (std::size_t i = 0; i < pixels_.size(); ++i)
+      if (h.led_of_detection[i] != kNoLed)
+        h.led_of_detection[i] =
+            static_cast<std::int8_t>(symmetry.led_image[static_cast<std::size_t>(h.led_of_detection[i])]);
+    addPoseCosts(h);
+    return h;
+  }
+
+  // The matching of the pose's predicted LEDs and its cost, without the attitude and prior terms.
+  Hypothesis match(const Pose& pose, const Eigen::Matrix3d& rotation, double gate_fraction) {
     Hypothesis h;
     h.pose = pose;
     h.led_of_detection.fill(kNoLed);
     const std::size_t n = uuv_.leds.size();
     const std::size_t m = pixels_.size();
-    const Eigen::Vector3d camera_in_body = cameraInBody_m(pose);
+    const Eigen::Vector3d camera_in_body = rotation.transpose() * (-pose.position_m);
     double extent_px = 0.0;  // the layout's extent: the largest distance between predicted pixels
     for (std::size_t j = 0; j < n; ++j) {
-      predicted_[j] = predictLed(pose, uuv_.leds[j], uuv_.hull, camera_, camera_in_body, options_.visibility_margin_m,
-                                 options_.image_margin_px);
+      predicted_[j] = predictLed(rotation, pose.position_m, uuv_.leds[j], uuv_.hull, camera_, camera_in_body,
+                                 options_.visibility_margin_m, options_.image_margin_px);
       if (!predicted_[j].pixel) continue;
       for (std::size_t k = 0; k < j; ++k)
         if (predicted_[k].pixel) extent_px = std::max(extent_px, (*predicted_[j].pixel - *predicted_[k].pixel).norm());
     }
     const double gate_px = std::max(options_.gate_sigma * options_.pixel_sigma_px, gate_fraction * extent_px);
+    h.gate_px = gate_px;
     const double sigma_px = gate_px / options_.gate_sigma;
     const double outlier_cost = options_.gate_sigma * options_.gate_sigma;
 
@@ -143,7 +181,15 @@ class HypothesisScorer final {
       if (predicted_[j].visibility == LedVisibility::Visible && !led_used[j] && !seenNear(*predicted_[j].pixel, gate_px))
         ++h.missed;
     cost += outlier_cost * static_cast<double>(h.missed);
+    h.cost = cost;
+    return h;
+  }
 
+  // Adds the soft attitude preference and the prior's cost to a matched hypothesis.
+  void addPoseCosts(Hypothesis& h) const {
+    const Pose& pose = h.pose;
+    const double outlier_cost = options_.gate_sigma * options_.gate_sigma;
+    double cost = h.cost;
     const double attitude_sigma = degToRad(options_.attitude_sigma_deg);
     if (attitude_sigma > 0.0) {
       const double roll = wrapAngle(pose.roll_rad) / attitude_sigma;
@@ -156,32 +202,45 @@ class HypothesisScorer final {
       cost += h.prior_cost;
     }
     h.cost = cost;
-    return h;
   }
 
   // The maximum-likelihood pose of the hypothesis' matched LEDs and its chi-square; the
   // hypothesis' own pose (and no chi-square) when fewer than three are matched or the fit fails.
-  std::pair<Pose, double> refine(const Hypothesis& h) const {
-    PoseObservations observations;
+  struct Refit final {
+    Pose pose;
+    double chi_square = std::numeric_limits<double>::infinity();
+    bool converged = false;
+  };
+  Refit refine(const Hypothesis& h) {
+    // The observations' storage is kept between calls: a search refines hundreds of hypotheses.
+    PoseObservations& observations = observations_;
+    observations.led_index.clear();
+    observations.body_m.clear();
+    observations.pixel.clear();
+    observations.normalised.clear();
+    observations.sigma_px.clear();
     for (std::size_t i = 0; i < pixels_.size(); ++i) {
       if (h.led_of_detection[i] == kNoLed) continue;
-      const auto normalised = camera_.normalised(pixels_[i]);
-      if (!normalised) continue;
       const auto led = static_cast<std::size_t>(h.led_of_detection[i]);
       observations.led_index.push_back(led);
       observations.body_m.push_back(uuv_.leds[led].position_m);
       observations.pixel.push_back(pixels_[i]);
-      observations.normalised.push_back(*normalised);
+      observations.normalised.push_back(normalised_[i]);
       observations.sigma_px.push_back(options_.pixel_sigma_px);
     }
-    const double none = std::numeric_limits<double>::infinity();
-    if (observations.size() < 3) return {h.pose, none};
+    Refit refit;
+    refit.pose = h.pose;
+    if (observations.size() < 3) return refit;
     RefinementOptions refinement;
     refinement.max_iterations = 10;
     refinement.step_tolerance = 1e-8;
+    refinement.estimate_covariance = false;
     const RefinementResult result = refinePose(camera_, observations, h.pose, refinement);
-    if (!result.pose.isFinite()) return {h.pose, none};
-    return {result.pose, result.chi_square};
+    if (!result.pose.isFinite()) return refit;
+    refit.pose = result.pose;
+    refit.chi_square = result.chi_square;
+    refit.converged = result.converged;
+    return refit;
   }
 
  private:
@@ -195,6 +254,7 @@ class HypothesisScorer final {
   const CameraModel& camera_;
   const LedAssignmentOptions& options_;
   const std::vector<Eigen::Vector2d>& pixels_;
+  const std::vector<Eigen::Vector2d>& normalised_;
   // Whether one of the frame's other detections lies within `gate_px` of `pixel`.
   bool seenNear(const Eigen::Vector2d& pixel, double gate_px) const {
     const double gate2 = gate_px * gate_px;
@@ -206,6 +266,7 @@ class HypothesisScorer final {
   const std::vector<Eigen::Vector2d>& seen_px_;
   std::vector<PredictedLed> predicted_;
   std::vector<Pair> pairs_;
+  PoseObservations observations_;
 };
 
 // The cheap screen of a P3P pose: how many LEDs besides the seed triple land, in normalised
@@ -257,6 +318,67 @@ class PoseScreen final {
   std::vector<char> in_front_;
   double min_gate_ = 0.0;
   double gate_fraction_ = 0.0;
+};
+
+// A refined hypothesis' fit, linearised at its pose (the refinement's parametrisation): how
+// much its chi-square, at the pixel noise, would grow if one LED's detection were replaced by
+// another pixel and the pose refitted from there, to first order. At the optimum the
+// residual r is orthogonal to the Jacobian's columns, so replacing LED L's pixel by one d
+// further (in noise units) changes the refitted chi-square by -2 r_L . d + d^T P_L d, with P_L
+// the LED's block of the residual projector I - J (J^T J)^-1 J^T.
+class LocalRefit final {
+ public:
+  LocalRefit(const CameraModel& camera, const UuvModel& uuv, const std::vector<Eigen::Vector2d>& pixels,
+             const Hypothesis& h, double sigma_px)
+      : inverse_sigma_(1.0 / sigma_px) {
+    const Eigen::Matrix3d rotation = h.pose.rotation();
+    Matrix6d information = Matrix6d::Zero();
+    for (std::size_t i = 0; i < pixels.size(); ++i) {
+      if (h.led_of_detection[i] == kNoLed) continue;
+      const auto led = static_cast<std::size_t>(h.led_of_detection[i]);
+      const Eigen::Vector3d turned = rotation * uuv.leds[led].position_m;
+      Eigen::Vector2d predicted;
+      Matrix23d jc;
+      if (!projectWithJacobian(camera, h.pose.position_m + turned, predicted, &jc)) return;
+      Eigen::Matrix3d skew;
+      skew << 0.0, -turned.z(), turned.y(), turned.z(), 0.0, -turned.x(), -turned.y(), turned.x(), 0.0;
+      Sighting& s = sightings_[led];
+      s.jacobian.leftCols<3>() = jc * inverse_sigma_;
+      s.jacobian.rightCols<3>() = -jc * skew * inverse_sigma_;
+      s.residual = (predicted - pixels[i]) * inverse_sigma_;
+      s.pixel = pixels[i];
+      s.matched = true;
+      information.noalias() += s.jacobian.transpose() * s.jacobian;
+    }
+    const Eigen::LDLT<Matrix6d> solver(information);
+    if (solver.info() != Eigen::Success) return;
+    inverse_information_ = solver.solve(Matrix6d::Identity());
+    valid_ = inverse_information_.allFinite();
+  }
+
+  bool valid() const { return valid_; }
+
+  // The chi-square's first-order growth when LED `led` (matched) is seen at `pixel` instead.
+  double growth(std::size_t led, const Eigen::Vector2d& pixel) const {
+    const Sighting& s = sightings_[led];
+    if (!valid_ || !s.matched) return 0.0;
+    const Eigen::Vector2d d = (pixel - s.pixel) * inverse_sigma_;
+    const Eigen::Matrix2d projector =
+        Eigen::Matrix2d::Identity() - s.jacobian * inverse_information_ * s.jacobian.transpose();
+    return -2.0 * s.residual.dot(d) + d.dot(projector * d);
+  }
+
+ private:
+  struct Sighting final {
+    Matrix26d jacobian = Matrix26d::Zero();
+    Eigen::Vector2d residual = Eigen::Vector2d::Zero();
+    Eigen::Vector2d pixel = Eigen::Vector2d::Zero();
+    bool matched = false;
+  };
+  std::array<Sighting, kMaxLayoutLeds> sightings_{};
+  Matrix6d inverse_information_ = Matrix6d::Zero();
+  double inverse_sigma_;
+  bool valid_ = false;
 };
 
 std::optional<std::string> optionsProblem(const LedAssignmentOptions& o) {
@@ -313,7 +435,8 @@ Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detectio
   // noise level and misses none it predicts visible (Hypothesis::standsOutOfClutter).
   const std::size_t most = std::max<std::size_t>(3, m / 2 + 1);
 
-  HypothesisScorer scorer(uuv, camera, options, pixels, prior, seen_px);
+  HypothesisScorer scorer(uuv, camera, options, pixels, pq, prior, seen_px);
+  const bool pose_costs_matter = scorer.poseCostsMatter();
   PoseScreen screen(layout.positions_m, pq, camera, options);
   // Refinement: fit every matched LED, match again with the tight gate, refit when the
   // matching changed.
@@ -324,19 +447,21 @@ Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detectio
     if (noise_limit[dof] == 0.0) noise_limit[dof] = chiSquareQuantile(0.999, static_cast<double>(dof));
     return h.fit_chi_square <= noise_limit[dof];
   };
-  const auto refineHypothesis = [&](Hypothesis h) {
+  // A hypothesis left with fewer than `needed` LEDs after a pass cannot compete with the best
+  // found: it is not refined further.
+  const auto refineHypothesis = [&](Hypothesis h, std::size_t needed) {
     for (int pass = 0; pass < 3; ++pass) {
-      const auto [refined, chi_square] = scorer.refine(h);
-      if (!scorer.inAttitudeWindow(refined)) {
+      const HypothesisScorer::Refit refit = scorer.refine(h);
+      if (!scorer.inAttitudeWindow(refit.pose)) {
         h.cost = std::numeric_limits<double>::infinity();
         break;
       }
-      Hypothesis next = scorer.score(refined, options.gate_fraction);
+      Hypothesis next = scorer.score(refit.pose, options.gate_fraction);
       const bool same = next.key(m) == h.key(m);
       // The chi-square belongs to the matching it was fitted to.
-      if (same) next.fit_chi_square = chi_square;
+      if (same) next.fit_chi_square = refit.chi_square;
       h = next;
-      if (same && pass > 0) break;
+      if ((same && refit.converged) || h.matched < needed) break;
     }
     h.fits_noise = fitsNoise(h);
     return h;
@@ -351,7 +476,7 @@ Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detectio
   if (prior && scorer.inAttitudeWindow(*prior)) {
     const Hypothesis seed = scorer.score(*prior, options.seed_gate_fraction);
     if (seed.matched >= 3) {
-      best = refineHypothesis(seed);
+      best = refineHypothesis(seed, 0);
       refined.push_back(best);
       from_prior = best.settles();
     }
@@ -381,14 +506,21 @@ Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detectio
     if (checked && key == checked_key) return false;  // checked, and a competitor was found
     checked = true;
     checked_key = key;
+    // A substitution whose local refit, to first order, fits worse than the winner by more
+    // than an outlier's cost (in the scoring's units: the gate's sigma) cannot beat it; only
+    // the others are refitted.
+    const LocalRefit local(camera, uuv, pixels, winner, options.pixel_sigma_px);
+    const double to_cost = std::pow(options.pixel_sigma_px * options.gate_sigma / winner.gate_px, 2);
     for (std::size_t u = 0; u < m; ++u) {
       if (winner.led_of_detection[u] != kNoLed) continue;
       for (std::size_t i = 0; i < m; ++i) {
         if (winner.led_of_detection[i] == kNoLed) continue;
+        const auto led = static_cast<std::size_t>(winner.led_of_detection[i]);
+        if (local.valid() && local.growth(led, pixels[u]) * to_cost > outlier_cost + options.rival_chi_square) continue;
         Hypothesis swapped = winner;
         swapped.led_of_detection[u] = winner.led_of_detection[i];
         swapped.led_of_detection[i] = kNoLed;
-        const Hypothesis competitor = refineHypothesis(swapped);
+        const Hypothesis competitor = refineHypothesis(swapped, 0);
         if (!std::isfinite(competitor.cost) || competitor.key(m) == key) continue;
         refined.push_back(competitor);
         if (competitor.cost < best.cost) best = competitor;
@@ -405,12 +537,13 @@ Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detectio
     const double bound = static_cast<double>(m) - (best.cost + options.ambiguity_chi_square) / outlier_cost;
     return bound >= static_cast<double>(required) ? static_cast<std::size_t>(std::floor(bound)) + 1 : required;
   };
+  // True when the search stopped at a conclusive or settled winner.
   const auto search = [&](std::size_t required) {
     for (std::size_t c = 2; c < m; ++c)
       for (std::size_t b = 1; b < c; ++b)
         for (std::size_t a = 0; a < b; ++a) {
           const std::size_t needed = neededToCompete(required);
-          if (needed > n_leds) return;
+          if (needed > n_leds) return false;
           const std::array<Eigen::Vector2d, 3> rays{pq[a], pq[b], pq[c]};
           seeds.clear();
           for (const auto& t : layout.seed_triples) {
@@ -421,15 +554,43 @@ Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detectio
               // The screen is the same for every symmetric image: they put the same LEDs on
               // the same rays.
               if (screen.matches(roots[k], t, {a, b, c}) < needed) continue;
+              // The root's matching, shared by the images whose symmetry keeps visibility.
+              std::optional<Hypothesis> root;
+              const auto rootMatching = [&]() -> const Hypothesis& {
+                if (!root)
+                  root = scorer.match(Pose::fromRotation(roots[k].rotation, roots[k].position_m), roots[k].rotation,
+                                      options.seed_gate_fraction);
+                return *root;
+              };
+              const auto offer = [&](const Hypothesis& h) {
+                if (h.matched < needed) return;
+                auto [it, inserted] = seeds.try_emplace(h.key(m), h);
+                if (!inserted && h.cost < it->second.cost) it->second = h;
+              };
+              // The images whose symmetry keeps visibility share the root's matching and differ
+              // only in their attitude and prior costs, so the cheapest stands for them all
+              // (the winner's symmetric images are weighed against one another at the end).
+              std::optional<Hypothesis> cheapest;
               for (std::size_t g = 0; g <= layout.symmetries.size(); ++g) {
+                if (g > 0 && layout.symmetries[g - 1].keeps_visibility && !pose_costs_matter) continue;
                 const RigidTransform rigid = g == 0 ? roots[k] : symmetricImage(roots[k], layout.symmetries[g - 1]);
                 const Pose pose = Pose::fromRotation(rigid.rotation, rigid.position_m);
                 if (!pose.isFinite() || !scorer.inAttitudeWindow(pose)) continue;
-                const Hypothesis h = scorer.score(pose, options.seed_gate_fraction);
-                if (h.matched < needed) continue;
-                auto [it, inserted] = seeds.try_emplace(h.key(m), h);
-                if (!inserted && h.cost < it->second.cost) it->second = h;
+                if (g > 0 && !layout.symmetries[g - 1].keeps_visibility) {
+                  offer(scorer.score(pose, rigid.rotation, options.seed_gate_fraction));
+                  continue;
+                }
+                if (rootMatching().matched < needed) continue;
+                Hypothesis h;
+                if (g == 0) {
+                  h = rootMatching();
+                  scorer.addPoseCosts(h);
+                } else {
+                  h = scorer.imageOf(rootMatching(), layout.symmetries[g - 1], pose);
+                }
+                if (!cheapest || h.cost < cheapest->cost) cheapest = h;
               }
+              if (cheapest) offer(*cheapest);
             }
           }
           ranked.clear();
@@ -440,19 +601,33 @@ Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detectio
                             [](const Hypothesis& x, const Hypothesis& y) { return x.cost < y.cost; });
           for (std::size_t r = 0; r < keep; ++r) {
             refined_keys[ranked[r].key(m)] = true;
-            const Hypothesis h = refineHypothesis(ranked[r]);
+            const std::size_t now_needed = neededToCompete(required);
+            if (ranked[r].matched < now_needed) continue;
+            const Hypothesis h = refineHypothesis(ranked[r], now_needed);
             refined.push_back(h);
             if (h.cost < best.cost) best = h;
           }
-          if (best.conclusive(m) || settledAmidClutter(best)) return;
+          if (best.conclusive(m) || settledAmidClutter(best)) return true;
         }
+    return false;
   };
-  if (!from_prior && n_leds >= 4 && m >= 4) search(4);
+  // The fewest LEDs an answer can match (the test after the search): with eight or more
+  // candidates, five. The search first looks for such answers; hypotheses of four LEDs then
+  // matter only if one could cost less than the best found (making the frame doubtful), so
+  // they are sought only when the best leaves room for that.
+  const std::size_t answer_leds = std::min<std::size_t>(most, 5);
+  if (!from_prior && n_leds >= 4 && m >= 4) {
+    const std::size_t first = std::clamp<std::size_t>(answer_leds, 4, n_leds);
+    const bool stopped = search(first);
+    if (first > 4 && !stopped && neededToCompete(4) < first) search(4);
+  }
   // Three-LED poses, when the best so far could lose to one: it costs more than the least a
   // three-LED pose can (an outlier for each other candidate), having missed an LED or fitted
   // badly. Among many candidates a three-LED winner is refused below, so that such a doubtful
   // four-LED pose gives no identification rather than a wrong one.
-  if (!from_prior && !best.conclusive(m) &&
+  // With six or more candidates no three-LED pose is an answer, so the search is only worth
+  // its time against a best found already.
+  if (!from_prior && !best.conclusive(m) && (most <= 3 || std::isfinite(best.cost)) &&
       !(best.cost <= outlier_cost * static_cast<double>(m - 3)))
     search(3);
 

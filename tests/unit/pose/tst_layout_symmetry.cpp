@@ -156,22 +156,33 @@ void TestLayoutSymmetry::findsLayoutSymmetries_data() {
   QTest::addColumn<QString>("layout");
   QTest::addColumn<int>("symmetries");    // besides the identity
   QTest::addColumn<int>("seed_triples");  // ordered non-collinear triples, one per class
+  // Symmetries that also carry the hull and the LEDs' axes onto themselves: a symmetric image
+  // of a pose then predicts the same visibility, so the search scores it once.
+  QTest::addColumn<int>("keeping_visibility");
   // Four fins at 90 deg about the axis, the nose on it: rolls of 90, 180 and 270 deg. Of the
-  // 60 ordered triples none is collinear (the fins' diagonals pass beside the nose).
-  QTest::newRow("five-LED vehicle") << "iver2-5led.json" << 3 << 15;
+  // 60 ordered triples none is collinear (the fins' diagonals pass beside the nose). The rolls
+  // turn the hull about its own axis.
+  QTest::newRow("five-LED vehicle") << "iver2-5led.json" << 3 << 15 << 3;
   // Eight in a plane ring: 8 turns and 8 half-turns about in-plane axes (the flip is a proper
-  // motion in 3-D); opposite LEDs with a third are never collinear: 336 / 16 triples.
-  QTest::newRow("8-LED ring") << "dock-ring-8blue.json" << 15 << 21;
-  QTest::newRow("irregular 12") << "irregular" << 0 << 12 * 11 * 10;
-  QTest::newRow("ring with one LED 2 cm off") << "bent ring" << 0 << 336;
+  // motion in 3-D); opposite LEDs with a third are never collinear: 336 / 16 triples. No hull.
+  QTest::newRow("8-LED ring") << "dock-ring-8blue.json" << 15 << 21 << 15;
+  // The same ring on a hull along its axis: the flips turn the hull end for end onto itself
+  // but point the LEDs backwards, so only the 7 turns keep what an LED shows.
+  QTest::newRow("8-LED ring on a hull") << "ring on a hull" << 15 << 21 << 7;
+  QTest::newRow("irregular 12") << "irregular" << 0 << 12 * 11 * 10 << 0;
+  QTest::newRow("ring with one LED 2 cm off") << "bent ring" << 0 << 336 << 0;
 }
 
 void TestLayoutSymmetry::findsLayoutSymmetries() {
   QFETCH(QString, layout);
   QFETCH(int, symmetries);
   QFETCH(int, seed_triples);
+  QFETCH(int, keeping_visibility);
   core::UuvModel uuv;
-  if (layout == "irregular") {
+  if (layout == "ring on a hull") {
+    uuv = loadModel("dock-ring-8blue.json");
+    uuv.hull = core::Hull{1.0, 0.3};
+  } else if (layout == "irregular") {
     uuv = irregularLayout(12, 7);
   } else if (layout == "bent ring") {
     uuv = loadModel("dock-ring-8blue.json");
@@ -183,6 +194,9 @@ void TestLayoutSymmetry::findsLayoutSymmetries() {
   QVERIFY2(analysis.isOk(), analysis.isOk() ? "" : analysis.error().c_str());
   QCOMPARE(static_cast<int>(analysis->symmetries.size()), symmetries);
   QCOMPARE(static_cast<int>(analysis->seed_triples.size()), seed_triples);
+  QCOMPARE(static_cast<int>(std::count_if(analysis->symmetries.begin(), analysis->symmetries.end(),
+                                          [](const geometry::LayoutSymmetry& s) { return s.keeps_visibility; })),
+           keeping_visibility);
   for (const auto& s : analysis->symmetries) {
     // A permutation, realised by a proper motion that carries each LED onto its image.
     QCOMPARE(std::set<std::size_t>(s.led_image.begin(), s.led_image.end()).size(), uuv.leds.size());

@@ -31,6 +31,11 @@ Eigen::Vector3d cameraInBody_m(const Pose& pose);
 // Uncertain; `image_margin_px` the same for the image border.
 PredictedLed predictLed(const Pose& pose, const Led& led, const Hull& hull, const CameraModel& camera,
                         const Eigen::Vector3d& camera_in_body_m, double margin_m, double image_margin_px);
+// The same with the pose as its rotation A and position, for a caller that predicts every LED
+// of one pose and so builds A once rather than from the Euler angles per LED.
+PredictedLed predictLed(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& position_m, const Led& led,
+                        const Hull& hull, const CameraModel& camera, const Eigen::Vector3d& camera_in_body_m,
+                        double margin_m, double image_margin_px);
 
 // True when the body-axis segment from `start` to `end` passes inside the capped cylinder
 // along body x of the given radius and half-length.

@@ -20,6 +20,9 @@ struct RefinementOptions final {
   int max_iterations = 30;
   // Converged when |dt| / range + |dw| falls below this (dimensionless; rad for w).
   double step_tolerance = 1e-12;
+  // The covariance costs a second Jacobian pass and an eigen-decomposition; a caller that only
+  // compares fits (the geometry identifier's hypotheses) leaves it out.
+  bool estimate_covariance = true;
 };
 
 struct RefinementResult final {
