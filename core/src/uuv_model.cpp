@@ -64,7 +64,16 @@ std::optional<std::string> UuvModel::validate() const {
   if (!homing_led_id.empty() && !indexOf(homing_led_id)) return "homing_led '" + homing_led_id + "' is not one of the LEDs";
   if (!(hull.length_m >= 0.0 && std::isfinite(hull.length_m))) return "hull length must be >= 0";
   if (!(hull.radius_m >= 0.0 && std::isfinite(hull.radius_m))) return "hull radius must be >= 0";
+  if (!(attitude.max_roll_deg >= 0.0 && attitude.max_roll_deg <= 180.0) ||
+      !(attitude.max_pitch_deg >= 0.0 && attitude.max_pitch_deg <= 90.0) ||
+      !(attitude.max_yaw_offset_deg >= 0.0 && attitude.max_yaw_offset_deg <= 180.0) ||
+      !(attitude.level_sigma_deg >= 0.0 && attitude.level_sigma_deg <= 180.0))
+    return "attitude window limits must lie in roll 0-180, pitch 0-90, yaw offset 0-180, level sigma 0-180 deg";
   return std::nullopt;
+}
+
+bool AttitudeWindow::limitsNothing() const {
+  return max_roll_deg >= 180.0 && max_pitch_deg >= 90.0 && max_yaw_offset_deg >= 180.0 && level_sigma_deg <= 0.0;
 }
 
 }  // namespace docksight::core

@@ -201,8 +201,8 @@ void TestCli::simulateAddsStrayLightsAndFish() {
   QVERIFY(cv::countNonZero(cv::abs(with - without) > 20) > 4);
 }
 
-// A ring of LEDs looks the same rolled by any multiple of 45 deg: geometry, with no attitude
-// assumed, reports every identified frame ambiguous; the same frames with bright/dim flash codes
+// A ring of LEDs looks the same rolled by any multiple of 45 deg: geometry, which by default
+// assumes no attitude, reports every identified frame ambiguous; the same frames with bright/dim flash codes
 // are named by the "flashing" identifier, right and unambiguous, once a code's window is full.
 void TestCli::ringIsAmbiguousByGeometryAndNamedByFlashCodes() {
   const QString dir = work_.filePath("flashing-ring");
@@ -218,9 +218,8 @@ void TestCli::ringIsAmbiguousByGeometryAndNamedByFlashCodes() {
     if (!file.open(QIODevice::ReadOnly)) return QJsonObject{};
     return QJsonDocument::fromJson(file.readAll()).object().value("detection").toObject();
   };
-  const QJsonObject geometry = identification({"--identifier", "geometry", "--set", "geometry.max_roll_deg=180", "--set",
-                                               "geometry.max_pitch_deg=90", "--set", "geometry.max_yaw_offset_deg=180",
-                                               "--set", "geometry.attitude_sigma_deg=0"});
+  // The defaults: the ring's model declares no attitude window and the identifier assumes none.
+  const QJsonObject geometry = identification({"--identifier", "geometry"});
   QVERIFY(!geometry.isEmpty());
   QVERIFY2(geometry.value("frames_ambiguous").toDouble() > 0.2, "the symmetric ring was not reported ambiguous");
   QCOMPARE(geometry.value("frames_all_identities_right").toDouble(), 0.0);

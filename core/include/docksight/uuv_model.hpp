@@ -44,10 +44,24 @@ struct Hull final {
   double radius_m = 0.075;
 };
 
+// What the vehicle's attitude can be, seen from the camera. A vehicle that stays level and
+// closes nose-on says so in its model, and identification then drops poses outside the window
+// and prefers level ones: its cross of fins would otherwise look the same rolled by 90 deg. The
+// defaults assume nothing, as for a docking station's ring seen from a rolling vehicle.
+struct AttitudeWindow final {
+  double max_roll_deg = 180.0;        // |roll| at most (180: no limit)
+  double max_pitch_deg = 90.0;        // |pitch| at most (90: no limit)
+  double max_yaw_offset_deg = 180.0;  // yaw at most this far from nose-on along the line of sight
+  double level_sigma_deg = 0.0;       // soft preference for level: (roll or pitch / sigma)^2 (0: none)
+
+  bool limitsNothing() const;
+};
+
 struct UuvModel final {
   std::string name;
   std::vector<Led> leds;
   Hull hull;
+  AttitudeWindow attitude;
   // The LED homing steers on (report section 3.5: keep the nose LED centred) when only its
   // direction is known; empty: the most forward LED (largest body x).
   std::string homing_led_id;

@@ -224,7 +224,7 @@ Status saveCameraModel(const std::string& path, const CameraModel& camera) {
 
 Result<UuvModel> uuvModelFromJson(const QJsonObject& json, const std::string& context) {
   JsonFields fields(json, context);
-  if (auto s = fields.rejectUnknownKeys({"name", "leds", "hull", "homing_led"}); !s) return s;
+  if (auto s = fields.rejectUnknownKeys({"name", "leds", "hull", "homing_led", "attitude"}); !s) return s;
   UuvModel uuv;
   auto homing = fields.optionalString("homing_led", "");
   if (!homing) return homing.status();
@@ -300,6 +300,22 @@ Result<UuvModel> uuvModelFromJson(const QJsonObject& json, const std::string& co
   } else {
     uuv.hull = Hull{0.0, 0.0};  // no hull: nothing is occluded
   }
+  if (fields.has("attitude")) {
+    if (!fields.value("attitude").isObject()) return fields.fieldError("attitude", "must be an object");
+    JsonFields window(fields.value("attitude").toObject(), context + ": attitude");
+    if (auto s = window.rejectUnknownKeys({"max_roll_deg", "max_pitch_deg", "max_yaw_offset_deg", "level_sigma_deg"}); !s)
+      return s;
+    const AttitudeWindow open;
+    auto roll = window.optionalNumber("max_roll_deg", open.max_roll_deg, 0.0, 180.0);
+    if (!roll) return roll.status();
+    auto pitch = window.optionalNumber("max_pitch_deg", open.max_pitch_deg, 0.0, 90.0);
+    if (!pitch) return pitch.status();
+    auto yaw = window.optionalNumber("max_yaw_offset_deg", open.max_yaw_offset_deg, 0.0, 180.0);
+    if (!yaw) return yaw.status();
+    auto level = window.optionalNumber("level_sigma_deg", open.level_sigma_deg, 0.0, 180.0);
+    if (!level) return level.status();
+    uuv.attitude = AttitudeWindow{roll.value(), pitch.value(), yaw.value(), level.value()};
+  }
   if (auto problem = uuv.validate()) return Status::error(context + ": " + *problem);
   return uuv;
 }
@@ -324,6 +340,11 @@ QJsonObject uuvModelToJson(const UuvModel& uuv) {
                    {"leds", leds},
                    {"hull", QJsonObject{{"length_m", uuv.hull.length_m}, {"radius_m", uuv.hull.radius_m}}}};
   if (!uuv.homing_led_id.empty()) json.insert("homing_led", QString::fromStdString(uuv.homing_led_id));
+  if (!uuv.attitude.limitsNothing())
+    json.insert("attitude", QJsonObject{{"max_roll_deg", uuv.attitude.max_roll_deg},
+                                        {"max_pitch_deg", uuv.attitude.max_pitch_deg},
+                                        {"max_yaw_offset_deg", uuv.attitude.max_yaw_offset_deg},
+                                        {"level_sigma_deg", uuv.attitude.level_sigma_deg}});
   return json;
 }
 

@@ -381,6 +381,18 @@ class LocalRefit final {
   bool valid_ = false;
 };
 
+// The options with the model's attitude window applied: the tighter of each limit, and the
+// stronger of the two level preferences.
+LedAssignmentOptions withAttitudeWindow(LedAssignmentOptions o, const AttitudeWindow& window) {
+  o.max_roll_deg = std::min(o.max_roll_deg, window.max_roll_deg);
+  o.max_pitch_deg = std::min(o.max_pitch_deg, window.max_pitch_deg);
+  o.max_yaw_offset_deg = std::min(o.max_yaw_offset_deg, window.max_yaw_offset_deg);
+  if (window.level_sigma_deg > 0.0)
+    o.attitude_sigma_deg =
+        o.attitude_sigma_deg > 0.0 ? std::min(o.attitude_sigma_deg, window.level_sigma_deg) : window.level_sigma_deg;
+  return o;
+}
+
 std::optional<std::string> optionsProblem(const LedAssignmentOptions& o) {
   if (!(o.pixel_sigma_px > 0.0)) return "pixel sigma must be positive";
   if (o.max_candidates < 3) return "at least three candidate detections must be considered";
@@ -402,13 +414,15 @@ std::optional<std::string> optionsProblem(const LedAssignmentOptions& o) {
 
 Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detections, const UuvModel& uuv,
                                           const LayoutAnalysis& layout, const CameraModel& camera,
-                                          const LedAssignmentOptions& options, const std::optional<Pose>& prior,
+                                          const LedAssignmentOptions& requested, const std::optional<Pose>& prior,
                                           const std::vector<Eigen::Vector2d>& seen_px) {
   const std::size_t n_leds = uuv.leds.size();
   if (n_leds < 3 || n_leds > kMaxLayoutLeds)
     return Status::error("LED assignment: the layout rule handles models of 3 to " + std::to_string(kMaxLayoutLeds) +
                          " LEDs, this one has " + std::to_string(n_leds));
-  if (auto problem = optionsProblem(options)) return Status::error("LED assignment: " + *problem);
+  if (auto problem = optionsProblem(requested)) return Status::error("LED assignment: " + *problem);
+  const LedAssignmentOptions options = withAttitudeWindow(requested, uuv.attitude);
+  if (auto problem = optionsProblem(options)) return Status::error("LED assignment: the model's attitude window: " + *problem);
   if (!layout.describes(uuv, options.symmetry_tolerance_m))
     return Status::error("LED assignment: the layout analysis is of another model");
   if (auto problem = camera.validate()) return Status::error("LED assignment: " + *problem);

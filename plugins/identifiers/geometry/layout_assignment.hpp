@@ -48,7 +48,8 @@ struct LedAssignmentOptions final {
   std::size_t max_candidates{};   // detections considered, best first (and at most 3 per LED)
   // Attitude window, for vehicles known to stay roughly level and nose-on (180 deg each: no
   // limit). The yaw offset is measured from the line of sight (nose pointing at the camera:
-  // yaw = 180 deg + bearing).
+  // yaw = 180 deg + bearing). The model's own window (UuvModel::attitude) tightens it: a
+  // vehicle's model says it stays level, a docking ring's says nothing.
   double max_roll_deg{};
   double max_pitch_deg{};
   double max_yaw_offset_deg{};
@@ -63,7 +64,8 @@ struct LedAssignmentOptions final {
   // lies within `image_margin_px` of the image border) are neither required nor forbidden.
   double visibility_margin_m{};
   double image_margin_px{};
-  // Soft preference for a level attitude: roll and pitch cost (angle / sigma)^2.
+  // Soft preference for a level attitude: roll and pitch cost (angle / sigma)^2 (0: none; the
+  // model's level_sigma_deg, when set, is the preference if this is 0 and caps it if not).
   double attitude_sigma_deg{};
   // With a prior pose: cost (poseDistance / prior_tolerance)^2, capped at one outlier cost.
   double prior_tolerance{};

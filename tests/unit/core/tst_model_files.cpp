@@ -41,6 +41,7 @@ class TestModelFiles final : public QObject {
   void badUuv();
   void uuvDefaults();
   void homingLed();
+  void attitudeWindow();
   void saveIsAtomic();
   void modelsWithoutUncertaintyLoad();
   void cameraUncertaintyRoundTrip();
@@ -147,6 +148,14 @@ void TestModelFiles::badUuv_data() {
                                          << "homing_led 'b'";
   QTest::newRow("homing led not a string") << QByteArray(R"({"leds": [{"id": "a", "position_m": [0,0,0]}], "homing_led": 1})")
                                            << "'homing_led'";
+  QTest::newRow("attitude not an object") << QByteArray(R"({"leds": [{"id": "a", "position_m": [0,0,0]}], "attitude": 30})")
+                                          << "'attitude' must be an object";
+  QTest::newRow("pitch window beyond 90") << QByteArray(R"({"leds": [{"id": "a", "position_m": [0,0,0]}], "attitude": {"max_pitch_deg": 120}})")
+                                          << "attitude: 'max_pitch_deg'";
+  QTest::newRow("negative level sigma") << QByteArray(R"({"leds": [{"id": "a", "position_m": [0,0,0]}], "attitude": {"level_sigma_deg": -1}})")
+                                        << "attitude: 'level_sigma_deg'";
+  QTest::newRow("unknown attitude key") << QByteArray(R"({"leds": [{"id": "a", "position_m": [0,0,0]}], "attitude": {"max_heave_m": 1}})")
+                                        << "attitude: unknown key 'max_heave_m'";
 }
 
 void TestModelFiles::badUuv() {
@@ -183,6 +192,36 @@ void TestModelFiles::homingLed() {
   const auto back = loadUuvModel(saved);
   QVERIFY(back);
   QCOMPARE(back->homing_led_id, std::string("mast"));
+}
+
+// A model without an attitude window assumes nothing; the shipped vehicle stays level and
+// closes nose-on, the shipped ring says nothing; a window survives a save, a part of one takes
+// "no limit" for the rest.
+void TestModelFiles::attitudeWindow() {
+  const auto ring = loadUuvModel(DOCKSIGHT_RESOURCE_DIR "/models/dock-ring-8white.json");
+  QVERIFY2(ring, ring.isOk() ? "" : ring.error().c_str());
+  QVERIFY(ring->attitude.limitsNothing());
+  const auto vehicle = loadUuvModel(DOCKSIGHT_RESOURCE_DIR "/models/iver2-5led.json");
+  QVERIFY2(vehicle, vehicle.isOk() ? "" : vehicle.error().c_str());
+  QCOMPARE(vehicle->attitude.max_roll_deg, 30.0);
+  QCOMPARE(vehicle->attitude.max_pitch_deg, 30.0);
+  QCOMPARE(vehicle->attitude.max_yaw_offset_deg, 90.0);
+  QCOMPARE(vehicle->attitude.level_sigma_deg, 10.0);
+  QTemporaryDir dir;
+  const std::string saved = dir.filePath("saved.json").toStdString();
+  QVERIFY(saveUuvModel(saved, vehicle.value()));
+  const auto back = loadUuvModel(saved);
+  QVERIFY(back);
+  QCOMPARE(back->attitude.max_roll_deg, 30.0);
+  QCOMPARE(back->attitude.level_sigma_deg, 10.0);
+  const auto partial = loadUuvModel(
+      writeText(dir, "partial.json", R"({"leds": [{"id": "a", "position_m": [0,0,0]}], "attitude": {"max_roll_deg": 20}})"));
+  QVERIFY2(partial, partial.isOk() ? "" : partial.error().c_str());
+  QCOMPARE(partial->attitude.max_roll_deg, 20.0);
+  QCOMPARE(partial->attitude.max_pitch_deg, 90.0);
+  QCOMPARE(partial->attitude.max_yaw_offset_deg, 180.0);
+  QCOMPARE(partial->attitude.level_sigma_deg, 0.0);
+  QVERIFY(!partial->attitude.limitsNothing());
 }
 
 void TestModelFiles::saveIsAtomic() {

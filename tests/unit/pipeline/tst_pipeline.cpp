@@ -39,6 +39,7 @@ struct Calls final {
   int identify_with_prior = 0;
   int identify_with_candidates = 0;
   bool extra_identity = false;  // the identifier also returns two bad identities
+  bool ambiguous_identities = false;  // the identifier flags what it names ambiguous
   int identifier_resets = 0;
   int solve_calls = 0;
   int solve_with_prior = 0;
@@ -98,7 +99,7 @@ class RecordingIdentifier final : public LedIdentifier {
       for (std::size_t l = 0; l < uuv_.leds.size(); ++l) {
         const auto expected = camera_.project(truePose().toCamera(uuv_.leds[l].position_m));
         if (expected && std::hypot(expected->x() - pixel.x, expected->y() - pixel.y) < 0.5)
-          identities.push_back({d, l, 1.0, "fake", false});
+          identities.push_back({d, l, 1.0, "fake", calls_.ambiguous_identities});
       }
     }
     if (calls_.extra_identity && !identities.empty()) {
@@ -486,6 +487,21 @@ class TestPipeline final : public QObject {
     bool dropped = false;
     for (const auto& event : result.events) dropped = dropped || event.find("dropped") != std::string::npos;
     QVERIFY(dropped);
+  }
+
+  // A pose solved from identities the identifier calls ambiguous (a symmetric assignment fits
+  // as well) is flagged ambiguous, however well it fits.
+  void ambiguousIdentitiesMakeAnAmbiguousPose() {
+    Rig rig(configurationWith());
+    QVERIFY(rig.runToTracking());
+    const FrameResult clear = rig.step();
+    QVERIFY(clear.measurement && clear.measurement->valid);
+    QVERIFY(!clear.measurement->ambiguous);
+    rig.calls.ambiguous_identities = true;
+    const FrameResult twin = rig.step();
+    QVERIFY(twin.measurement && twin.measurement->valid);
+    QVERIFY(twin.measurement->ambiguous);
+    QVERIFY(twin.measurement->message.find("ambiguous identification") != std::string::npos);
   }
 
   // What a user writes must exist; what the shipped defaults name may be left out.

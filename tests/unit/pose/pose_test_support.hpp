@@ -29,6 +29,7 @@ inline core::UuvModel fiveLedUuv() {
   add("fin_starboard", -0.6, 0.2, 0.0);
   add("fin_bottom", -0.6, 0.0, 0.2);
   add("fin_port", -0.6, -0.2, 0.0);
+  uuv.attitude = core::AttitudeWindow{30.0, 30.0, 90.0, 10.0};  // a vehicle that stays level, closing nose-on
   return uuv;
 }
 

@@ -228,15 +228,19 @@ void TestLayoutSymmetry::refusesLayoutsItCannotHandle() {
 
 void TestLayoutSymmetry::symmetricViewIsAmbiguousUnlessLimitsDecide_data() {
   QTest::addColumn<QString>("layout");
-  QTest::addColumn<bool>("limits");  // the plugin's default attitude window and level preference
+  // The plugin's defaults with the model's own attitude window (the vehicle's: level, closing
+  // nose-on; the ring's: none), or no window at all.
+  QTest::addColumn<bool>("limits");
   QTest::addColumn<double>("roll_deg");
   QTest::addColumn<bool>("ambiguous");
-  // Nothing tells a ring's LEDs apart but their colours or codes.
+  // Nothing tells a ring's LEDs apart but their colours or codes, and the defaults assume no
+  // attitude: a rolled ring is ambiguous, never the level guess.
   QTest::newRow("ring, no limits") << "dock-ring-8blue.json" << false << 20.0 << true;
   QTest::newRow("ring rolled 100, no limits") << "dock-ring-8blue.json" << false << 100.0 << true;
+  QTest::newRow("ring rolled 40, defaults") << "dock-ring-8blue.json" << true << 40.0 << true;
   // The vehicle's fins form a cross: only "roughly level" tells top from side.
   QTest::newRow("vehicle, no limits") << "iver2-5led.json" << false << 5.0 << true;
-  QTest::newRow("vehicle, level") << "iver2-5led.json" << true << 5.0 << false;
+  QTest::newRow("vehicle, its model's window") << "iver2-5led.json" << true << 5.0 << false;
 }
 
 void TestLayoutSymmetry::symmetricViewIsAmbiguousUnlessLimitsDecide() {
@@ -244,7 +248,8 @@ void TestLayoutSymmetry::symmetricViewIsAmbiguousUnlessLimitsDecide() {
   QFETCH(bool, limits);
   QFETCH(double, roll_deg);
   QFETCH(bool, ambiguous);
-  const core::UuvModel uuv = loadModel(layout.toUtf8().constData());
+  core::UuvModel uuv = loadModel(layout.toUtf8().constData());
+  if (!limits) uuv.attitude = core::AttitudeWindow{};
   const core::CameraModel camera = test::pinholeCamera();
   const core::Pose truth = makePose(6.0, 3.0, -2.0, roll_deg, 6.0, 172.0);
   const std::vector<std::size_t> seen = unhiddenLeds(camera, uuv, truth);
@@ -327,7 +332,11 @@ void TestLayoutSymmetry::identifiesLargeLayoutsInClutter() {
   QFETCH(int, clutter);
   QFETCH(double, range_m);
   QFETCH(bool, clutter_first);
-  const core::UuvModel uuv = leds == 5 ? loadModel("iver2-5led.json") : irregularLayout(static_cast<std::size_t>(leds), 3);
+  core::UuvModel uuv = leds == 5 ? loadModel("iver2-5led.json") : irregularLayout(static_cast<std::size_t>(leds), 3);
+  // The large layouts ride a frame that stays level, as the vehicle does: without a window a
+  // cold search of 20 LEDs tries every one of their 6840 ordered triples on each detection
+  // triple, which is right but slow.
+  if (leds != 5) uuv.attitude = core::AttitudeWindow{30.0, 30.0, 90.0, 10.0};
   const core::CameraModel camera = test::pinholeCamera();
   // Nose-on within a few degrees, so that the vehicle shows all five LEDs.
   const core::Pose truth = makePose(range_m, -4.0, 2.0, 4.0, -3.0, 179.0);
@@ -352,7 +361,8 @@ void TestLayoutSymmetry::identifiesLargeLayoutsInClutter() {
 // The vehicle's cross of fins leaves its roll to the attitude limits; without them a prior near
 // the truth (the last frame's pose while tracking) decides, and keeps the identities stable.
 void TestLayoutSymmetry::followsThePrior() {
-  const core::UuvModel uuv = loadModel("iver2-5led.json");
+  core::UuvModel uuv = loadModel("iver2-5led.json");
+  uuv.attitude = core::AttitudeWindow{};  // no limits from the model either
   const core::CameraModel camera = test::pinholeCamera();
   const core::Pose truth = makePose(7.0, 2.0, 1.0, 3.0, 2.0, 183.0);
   const std::vector<std::size_t> seen = unhiddenLeds(camera, uuv, truth);
