@@ -458,9 +458,14 @@ bool Tracker::confirmByModelFit(Step& step) {
   std::vector<TrackedLed*> ready;
   for (auto& led : associator_.tracks()) {
     const int index = led.track.detection_index;
-    if (index < 0 || static_cast<std::size_t>(index) >= step.detections.size() || led.track.consecutive_misses > 0 ||
-        led.track.confirmed)
+    if (index < 0 || static_cast<std::size_t>(index) >= step.detections.size() || led.track.consecutive_misses > 0)
       continue;
+    if (led.track.confirmed) {
+      // While tracking, what is followed is offered with the newcomers: the fit keeps it when
+      // it is one of the UUV's LEDs (the blob homed on while the UUV was far) and not when not.
+      if (state_ == TrackerState::Tracking) ready.push_back(&led);
+      continue;
+    }
     // A light crossing the image is never offered: the fit must not take it for the LED whose
     // place it happens to pass.
     if (restartIfMoved(led, step.now_s)) continue;
@@ -505,6 +510,23 @@ bool Tracker::confirmByModelFit(Step& step) {
     led->track.confirmed = true;
     persisted_s = std::min(persisted_s, led->persistedS(step.now_s));
   }
+  if (state_ == TrackerState::Tracking) {
+    // Re-anchored: the tracks that fit the model are the UUV, and what was followed without
+    // them is not (it goes back to a tentative track).
+    std::size_t released = 0;
+    for (auto& led : associator_.tracks()) {
+      if (!led.track.confirmed || std::find(fitted.begin(), fitted.end(), &led) != fitted.end()) continue;
+      led.track.confirmed = false;
+      ++released;
+    }
+    step.output.events.push_back(plural(fitted.size(), "track") + " fit the UUV model while tracking (reprojection RMS " +
+                                 fixed(fit.reprojection_rms_px, 2) + " px, range " + fixed(fit.range_m, 1) + " m); " +
+                                 plural(released, "followed track") + " released");
+    controller_->reset();
+    last_confirmed_hit_s_ = step.now_s;
+    updateWatchedBlob();
+    return true;
+  }
   transition(step, TrackerState::Tracking,
              plural(fitted.size(), "track") + " fit the UUV model after " + fixed(persisted_s, 1) +
                  " s (reprojection RMS " + fixed(fit.reprojection_rms_px, 2) + " px, range " + fixed(fit.range_m, 1) +
@@ -531,6 +553,16 @@ void Tracker::handleAcquiring(Step& step) {
 
 void Tracker::handleTracking(Step& step) {
   associate(step);
+  // Followed without a pose (fewer confirmed LEDs in view than a layout needs, as when one blob
+  // is homed on): the tracks around it may be the UUV while the blob is not (a stray lamp taken
+  // for the homing LED before the UUV could be resolved). The group rule below only admits
+  // newcomers moving with what is followed, so a fit of the model to the persistent newcomers
+  // re-anchors the lock instead.
+  const auto seen_confirmed = static_cast<std::size_t>(
+      std::count_if(associator_.tracks().begin(), associator_.tracks().end(), [](const TrackedLed& led) {
+        return led.track.confirmed && led.track.consecutive_misses == 0;
+      }));
+  if (seen_confirmed < 3) confirmByModelFit(step);
   confirmTracks(step);
   std::size_t confirmed = 0;
   for (const auto& led : associator_.tracks()) {

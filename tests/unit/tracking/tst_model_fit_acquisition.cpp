@@ -108,6 +108,35 @@ class TestModelFitAcquisition final : public QObject {
     QCOMPARE(output.tracks.size(), leds.size());
   }
 
+  // A lone lamp taken for the homing LED, followed before the UUV could be resolved: once the
+  // UUV's LEDs are seen beside it and fit the model, they are confirmed and the lamp, which no
+  // layout explains, is released to a tentative track.
+  void reanchorsALoneTrackOnTheModel() {
+    TrackerDriver driver;
+    QVERIFY(driver.runToAcquiring());
+    const cv::Point2d lamp{100.0, 400.0};
+    const auto leds = crossPattern();
+    std::vector<Detection> lamp_only = syntheticLeds({lamp}, 0.8);
+    std::vector<cv::Point2d> scene = leds;
+    scene.push_back(lamp);
+    std::vector<Detection> detections = syntheticLeds(scene, 0.8);
+    LayoutFit layout(leds);
+    layout.detections = &detections;
+    driver.fit_model = [&layout](const std::vector<std::size_t>& c) { return layout(c); };
+    TrackerOutput output;
+    for (int i = 0; i < 200 && output.state != TrackerState::Tracking; ++i) output = driver.step(lamp_only);
+    QVERIFY(output.state == TrackerState::Tracking);
+    QCOMPARE(output.tracks.size(), std::size_t{1});
+    for (int i = 0; i < 100 && !driver.sawEvent("fit the UUV model while tracking"); ++i) output = driver.step(detections);
+    QVERIFY(driver.sawEvent("4 tracks fit the UUV model while tracking"));
+    QVERIFY(driver.sawEvent("1 followed track released"));
+    for (int i = 0; i < 10; ++i) output = driver.step(detections);
+    QVERIFY(output.state == TrackerState::Tracking);
+    QCOMPARE(output.tracks.size(), leds.size());
+    for (const auto& track : output.tracks)
+      QVERIFY2(std::hypot(track.position_px.x - lamp.x, track.position_px.y - lamp.y) > 1.0, "the lamp is still followed");
+  }
+
   // Initializing shortens the exposure while anything is seen: Tracking begun there would start
   // far too bright, so the fit is not tried until Acquiring holds the exposure.
   void initializingNeverFits() {

@@ -20,7 +20,10 @@
 // - Tracking: confirmed tracks are reported; new tracks need min_certainty, persistence and
 //   motion consistent with the tracked LEDs (a distractor crossing the image is not), up to the
 //   UUV model's LED count; jumps outside the gates are rejected; exposure control runs on the
-//   largest tracked blob. No confirmed track seen for lost_after_s: Lost.
+//   largest tracked blob. No confirmed track seen for lost_after_s: Lost. While fewer than
+//   three confirmed tracks are seen (no pose, homing at most), the model-vouched fit also runs
+//   on the tentative tracks; when they fit the model they are confirmed and the followed tracks
+//   outside the fit are released (a stray lamp homed on before the UUV was resolved).
 //   Active search: within search_radius_px of where the last pose puts a model LED, a
 //   detection needs only search_min_certainty, a new track there is reported after
 //   search_persistence_s (the pose, not the group's motion, vouches for it), and the detectors
