@@ -423,16 +423,6 @@ void Pipeline::runStages(const FramePtr& frame, FrameResult& result) {
   noise_scale_->configure(settings_.noise_scale_window_frames, settings_.noise_scale_min_dof);
   result.measurement = solving_->solve(result.detections, result.identities, priorPose(), log,
                                        single_frame ? nullptr : noise_scale_.get());
-  // A pose from identities the identifier could not tell from another assignment (a ring's
-  // roll, a cross of fins without an attitude window) fits them, and its symmetric twin as
-  // well: it says so.
-  if (result.measurement && result.measurement->valid && !result.measurement->ambiguous &&
-      std::any_of(result.identities.begin(), result.identities.end(),
-                  [](const LedIdentity& identity) { return identity.ambiguous; })) {
-    result.measurement->ambiguous = true;
-    if (result.measurement->message.empty())
-      result.measurement->message = "ambiguous identification: a symmetric assignment of the LEDs fits as well";
-  }
   if (!single_frame) {
     rejectThreeLedJump(frame->timestamp_s(), result);
     result.estimate = filtering_->filter(frame->timestamp_ns, result.measurement, log);
@@ -577,8 +567,7 @@ ModelFit Pipeline::fitModel(const Frame* frame, const FrameResult& result, const
   if (!solution || !solution->valid || solution->homing_only) return fit;
   fit.reprojection_rms_px = solution->reprojection_rms_px;
   fit.range_m = solution->pose.range_m();
-  fit.ambiguous = solution->ambiguous ||
-                  std::any_of(identities.begin(), identities.end(), [](const LedIdentity& id) { return id.ambiguous; });
+  fit.ambiguous = solution->ambiguous;  // the solver stage folds in the identities' ambiguity
   for (const auto& identity : identities) fit.detection_indices.push_back(identity.detection_index);
   return fit;
 }

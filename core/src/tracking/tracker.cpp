@@ -558,11 +558,7 @@ void Tracker::handleTracking(Step& step) {
   // for the homing LED before the UUV could be resolved). The group rule below only admits
   // newcomers moving with what is followed, so a fit of the model to the persistent newcomers
   // re-anchors the lock instead.
-  const auto seen_confirmed = static_cast<std::size_t>(
-      std::count_if(associator_.tracks().begin(), associator_.tracks().end(), [](const TrackedLed& led) {
-        return led.track.confirmed && led.track.consecutive_misses == 0;
-      }));
-  if (seen_confirmed < 3) confirmByModelFit(step);
+  if (confirmedSeenFor(step.now_s, 0.0) < 3) confirmByModelFit(step);
   confirmTracks(step);
   std::size_t confirmed = 0;
   for (const auto& led : associator_.tracks()) {
