@@ -89,6 +89,42 @@ class TestScenario final : public QObject {
     QVERIFY(max_sway > 0.05);  // it sways
   }
 
+  // Motion follows time, not frames: a faster camera samples the same approach more densely, so
+  // the run lasts as long and the UUV is at the same pose at the same moment.
+  void movingScenariosLastTheSameTimeAtAnyFrameRate_data() {
+    QTest::addColumn<QString>("name");
+    QTest::addColumn<double>("duration_s");
+    QTest::newRow("docking") << "docking" << 24.9;
+    QTest::newRow("ring") << "ring" << 29.9;
+    QTest::newRow("pool") << "pool" << 29.9;
+  }
+  void movingScenariosLastTheSameTimeAtAnyFrameRate() {
+    QFETCH(QString, name);
+    QFETCH(double, duration_s);
+    ScenarioOptions slow;
+    slow.frame_rate_hz = 10.0;
+    ScenarioOptions fast = slow;
+    fast.frame_rate_hz = 25.0;
+    auto at10 = makeScenario(name.toStdString(), slow);
+    auto at25 = makeScenario(name.toStdString(), fast);
+    QVERIFY(at10.isOk() && at25.isOk());
+    // Every frame time within the duration, the last at or just before its end.
+    QCOMPARE(at10.value()->frameCount(), static_cast<std::size_t>(std::floor(duration_s * 10.0 + 1e-6)) + 1);
+    QCOMPARE(at25.value()->frameCount(), static_cast<std::size_t>(std::floor(duration_s * 25.0 + 1e-6)) + 1);
+    const auto last25 = at25.value()->sample(at25.value()->frameCount() - 1);
+    const double last_s = static_cast<double>(last25->timestamp_ns) * 1e-9;
+    QVERIFY(last_s <= duration_s + 1e-9 && last_s > duration_s - 1.0 / 25.0);
+    // 2 s in: frame 20 at 10 Hz, frame 50 at 25 Hz.
+    const auto a = at10.value()->sample(20);
+    const auto b = at25.value()->sample(50);
+    QCOMPARE(a->timestamp_ns, b->timestamp_ns);
+    QVERIFY((a->pose.position_m - b->pose.position_m).norm() < 1e-9);
+    QVERIFY(std::abs(a->pose.yaw_rad - b->pose.yaw_rad) < 1e-12);
+    // An explicit frame count is still exact.
+    fast.frames = 40;
+    QCOMPARE(makeScenario(name.toStdString(), fast).value()->frameCount(), std::size_t{40});
+  }
+
   void lowPowerVariantDiffersOnlyInCurrent() {
     auto bright = makeScenario("docking", {});
     auto dim = makeScenario("docking-5ma", {});

@@ -49,13 +49,15 @@ struct ScenarioSample final {
 // replace it for every frame (for barge, depth_m replaces both of the matrix's depths).
 struct ScenarioOptions final {
   std::uint64_t seed = 1;                   // drives sway phases, distractor placement
-  std::size_t frames = 0;                   // 0: the scenario's own length; else exactly this many
+  // 0: the scenario's own length, which for a moving scenario is a duration (docking 24.9 s,
+  // ring and pool 29.9 s), so a frame-rate change samples the same motion; else exactly this many.
+  std::size_t frames = 0;
   double frame_rate_hz = 10.0;              // timestamps are frame_index / frame_rate_hz
   std::optional<double> depth_m;
   std::optional<double> start_range_m;      // docking: range at the first frame
   std::optional<double> end_range_m;        // docking: range at the last frame
   // docking: closing speed; with frames = 0 the run lasts until the end range is reached at
-  // this speed (unset: the scenario's 250 frames, about 0.36 m/s at 10 Hz from 11 m).
+  // this speed (unset: the scenario's 24.9 s, about 0.36 m/s from 11 m).
   std::optional<double> approach_speed_mps;
   std::optional<double> range_m;            // static: the held range
   std::optional<double> led_current_ma;

@@ -19,7 +19,7 @@ DockingScenario::DockingScenario(std::string name, const ScenarioOptions& option
   conditions_ = applyOptions(base, options);
   start_range_m_ = options.start_range_m.value_or(kDockingStartRange_m);
   end_range_m_ = options.end_range_m.value_or(kDockingEndRange_m);
-  frames_ = approachFrames(options, start_range_m_, end_range_m_, kDockingFrames);
+  timing_ = approachTiming(options, start_range_m_, end_range_m_, kDockingDuration_s);
   roll_offset_rad_ = degToRad(options.roll_offset_deg.value_or(0.0));
   Xoshiro256 rng(streamSeed(options.seed, 0, 0xD0C));
   const double two_pi = 2.0 * std::numbers::pi;
@@ -30,11 +30,11 @@ DockingScenario::DockingScenario(std::string name, const ScenarioOptions& option
 }
 
 std::optional<ScenarioSample> DockingScenario::sample(std::size_t frame_index) const {
-  if (frame_index >= frames_) return std::nullopt;
+  if (frame_index >= timing_.frames) return std::nullopt;
   ScenarioSample sample;
   sample.timestamp_ns = timestampOf_ns(frame_index, options_.frame_rate_hz);
   const double t = static_cast<double>(sample.timestamp_ns) * 1e-9;
-  const double range = approachRange_m(frame_index, frames_, start_range_m_, end_range_m_);
+  const double range = approachRange_m(timing_.progressAt(t), start_range_m_, end_range_m_);
   const double two_pi = 2.0 * std::numbers::pi;
   const double sway =
       rangeScaledOscillation_m(range, kDockingSwayPerRange, kDockingSwayMax_m, t, kDockingSwayPeriod_s, phase_sway_);

@@ -25,9 +25,9 @@ PoolScenario::PoolScenario(std::string name, const ScenarioOptions& options) : n
   base.structures.tile_radiance_nit = kPoolTileRadiance_nit;
   base.structures.surface_height_m = kPoolDepth_m;
   conditions_ = applyOptions(base, options);
-  frames_ = options.frames > 0 ? options.frames : kPoolFrames;
   start_range_m_ = options.start_range_m.value_or(kPoolStartRange_m);
   end_range_m_ = options.end_range_m.value_or(kPoolEndRange_m);
+  timing_ = approachTiming(options, start_range_m_, end_range_m_, kPoolDuration_s, false);
   Xoshiro256 rng(streamSeed(options.seed, 0, 0x9001));
   const double two_pi = 2.0 * std::numbers::pi;
   phase_sway_ = two_pi * rng.uniform();
@@ -38,11 +38,11 @@ PoolScenario::PoolScenario(std::string name, const ScenarioOptions& options) : n
 }
 
 std::optional<ScenarioSample> PoolScenario::sample(std::size_t frame_index) const {
-  if (frame_index >= frames_) return std::nullopt;
+  if (frame_index >= timing_.frames) return std::nullopt;
   ScenarioSample sample;
   sample.timestamp_ns = timestampOf_ns(frame_index, options_.frame_rate_hz);
   const double t = static_cast<double>(sample.timestamp_ns) * 1e-9;
-  const double range = approachRange_m(frame_index, frames_, start_range_m_, end_range_m_);
+  const double range = approachRange_m(timing_.progressAt(t), start_range_m_, end_range_m_);
   const double two_pi = 2.0 * std::numbers::pi;
   const double sway = rangeScaledOscillation_m(range, kPoolSwayPerRange, kPoolSwayMax_m, t, kPoolSwayPeriod_s, phase_sway_);
   const double heave =

@@ -10,11 +10,12 @@
 #include <string>
 
 #include "docksight/simulator/scenario.hpp"
+#include "scenario_defaults.hpp"
 
 namespace docksight::core::simulator {
 
 inline constexpr const char* kPoolCameraModel = "models/camera-720x576-pool.json";
-inline constexpr std::size_t kPoolFrames = 300;
+inline constexpr double kPoolDuration_s = 29.9;  // 300 frames at 10 Hz
 inline constexpr double kPoolStartRange_m = 8.0;
 inline constexpr double kPoolEndRange_m = 1.0;
 // The dock at 1.5 m depth in a daylit outdoor pool; green-brown water (algae, tannins).
@@ -51,7 +52,7 @@ class PoolScenario final : public Scenario {
   PoolScenario(std::string name, const ScenarioOptions& options);
   std::string name() const override { return name_; }
   std::optional<ScenarioSample> sample(std::size_t frame_index) const override;
-  std::size_t frameCount() const override { return frames_; }
+  std::size_t frameCount() const override { return timing_.frames; }
   bool movesBetweenSamples() const override { return true; }
   std::optional<double> cameraExposure_us() const override { return kPoolCameraExposure_us; }
 
@@ -59,7 +60,7 @@ class PoolScenario final : public Scenario {
   std::string name_;
   ScenarioOptions options_;
   SceneConditions conditions_;
-  std::size_t frames_ = kPoolFrames;
+  ApproachTiming timing_;
   double start_range_m_ = kPoolStartRange_m;
   double end_range_m_ = kPoolEndRange_m;
   double phase_sway_ = 0.0, phase_heave_ = 0.0, phase_yaw_ = 0.0, phase_pitch_ = 0.0, phase_roll_ = 0.0;

@@ -19,7 +19,7 @@ RingScenario::RingScenario(const ScenarioOptions& options) : options_(options) {
   conditions_ = applyOptions(base, options);
   start_range_m_ = options.start_range_m.value_or(kRingStartRange_m);
   end_range_m_ = options.end_range_m.value_or(kRingEndRange_m);
-  frames_ = approachFrames(options, start_range_m_, end_range_m_, kRingFrames);
+  timing_ = approachTiming(options, start_range_m_, end_range_m_, kRingDuration_s);
   Xoshiro256 rng(streamSeed(options.seed, 0, 0x121A6ull));
   const double two_pi = 2.0 * std::numbers::pi;
   phase_sway_ = two_pi * rng.uniform();
@@ -30,12 +30,12 @@ RingScenario::RingScenario(const ScenarioOptions& options) : options_(options) {
 }
 
 std::optional<ScenarioSample> RingScenario::sample(std::size_t frame_index) const {
-  if (frame_index >= frames_) return std::nullopt;
+  if (frame_index >= timing_.frames) return std::nullopt;
   ScenarioSample sample;
   sample.timestamp_ns = timestampOf_ns(frame_index, options_.frame_rate_hz);
   const double t = static_cast<double>(sample.timestamp_ns) * 1e-9;
-  const double range = approachRange_m(frame_index, frames_, start_range_m_, end_range_m_);
-  const double progress = frames_ > 1 ? static_cast<double>(frame_index) / static_cast<double>(frames_ - 1) : 0.0;
+  const double progress = timing_.progressAt(t);
+  const double range = approachRange_m(progress, start_range_m_, end_range_m_);
   const double sway = rangeScaledOscillation_m(range, kRingSwayPerRange, kRingSwayMax_m, t, kRingSwayPeriod_s, phase_sway_);
   const double side = side_sign_ * kRingSideFraction * range + sway;
   sample.pose.position_m = Eigen::Vector3d(range, side, kRingBelowFraction * range);

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "docksight/simulator/scenario.hpp"
+#include "scenario_defaults.hpp"
 
 namespace docksight::core::simulator {
 
@@ -16,7 +17,7 @@ namespace docksight::core::simulator {
 // the metre-wide ring fills a 30 deg field from 2 m in.
 inline constexpr const char* kRingCameraModel = "models/camera-720x576-pool.json";
 inline constexpr const char* kRingModel = "models/dock-ring-8white.json";
-inline constexpr std::size_t kRingFrames = 300;  // 30 s at 10 Hz: about 0.47 m/s
+inline constexpr double kRingDuration_s = 29.9;  // 300 frames at 10 Hz: about 0.47 m/s
 inline constexpr double kRingStartRange_m = 15.0;
 inline constexpr double kRingEndRange_m = 1.0;
 // Coastal water clear enough for the ring to be seen from its start range; dim daylight at
@@ -46,13 +47,13 @@ class RingScenario final : public Scenario {
   explicit RingScenario(const ScenarioOptions& options);
   std::string name() const override { return "ring"; }
   std::optional<ScenarioSample> sample(std::size_t frame_index) const override;
-  std::size_t frameCount() const override { return frames_; }
+  std::size_t frameCount() const override { return timing_.frames; }
   bool movesBetweenSamples() const override { return true; }
 
  private:
   ScenarioOptions options_;
   SceneConditions conditions_;
-  std::size_t frames_ = kRingFrames;
+  ApproachTiming timing_;
   double start_range_m_ = kRingStartRange_m;
   double end_range_m_ = kRingEndRange_m;
   double phase_sway_ = 0.0, phase_roll_ = 0.0, phase_pitch_ = 0.0, start_roll_rad_ = 0.0;

@@ -125,17 +125,30 @@ std::int64_t timestampOf_ns(std::size_t frame_index, double frame_rate_hz) {
   return static_cast<std::int64_t>(std::llround(static_cast<double>(frame_index) * 1e9 / frame_rate_hz));
 }
 
-std::size_t approachFrames(const ScenarioOptions& options, double start_range_m, double end_range_m,
-                           std::size_t default_frames) {
-  if (options.frames > 0) return options.frames;
-  if (!options.approach_speed_mps) return default_frames;
-  // The frame after the one at the end range is never rendered: the run ends on arrival.
-  const double duration_s = std::abs(start_range_m - end_range_m) / *options.approach_speed_mps;
-  return static_cast<std::size_t>(std::llround(duration_s * options.frame_rate_hz)) + 1;
+double ApproachTiming::progressAt(double time_s) const {
+  if (!(duration_s > 0.0)) return 0.0;
+  return std::clamp(time_s / duration_s, 0.0, 1.0);
 }
 
-double approachRange_m(std::size_t frame_index, std::size_t frames, double start_range_m, double end_range_m) {
-  const double progress = frames > 1 ? static_cast<double>(frame_index) / static_cast<double>(frames - 1) : 0.0;
+ApproachTiming approachTiming(const ScenarioOptions& options, double start_range_m, double end_range_m,
+                              double default_duration_s, bool speed_applies) {
+  ApproachTiming timing;
+  const double rate_hz = options.frame_rate_hz;
+  if (options.frames > 0) {
+    timing.frames = options.frames;
+    timing.duration_s = static_cast<double>(options.frames - 1) / rate_hz;
+    return timing;
+  }
+  timing.duration_s = speed_applies && options.approach_speed_mps
+                          ? std::abs(start_range_m - end_range_m) / *options.approach_speed_mps
+                          : default_duration_s;
+  // Every frame time within the duration (a rounding error short of a whole period still counts);
+  // the run ends on arrival.
+  timing.frames = static_cast<std::size_t>(std::floor(timing.duration_s * rate_hz + 1e-6)) + 1;
+  return timing;
+}
+
+double approachRange_m(double progress, double start_range_m, double end_range_m) {
   return start_range_m + (end_range_m - start_range_m) * progress;
 }
 

@@ -39,12 +39,22 @@ std::vector<Distractor> strayLights(int count, std::uint64_t seed, const SceneCo
 // Checks the options every scenario shares.
 std::optional<std::string> commonOptionsProblem(const ScenarioOptions& options);
 std::int64_t timestampOf_ns(std::size_t frame_index, double frame_rate_hz);
-// Frames of a straight approach: `options.frames` when set; else, with approach_speed_mps, as
-// many as reach the end range at that speed (the run ends on arrival); else `default_frames`.
-std::size_t approachFrames(const ScenarioOptions& options, double start_range_m, double end_range_m,
-                           std::size_t default_frames);
-// The range of a straight approach from start to end over `frames` frames, at `frame_index`.
-double approachRange_m(std::size_t frame_index, std::size_t frames, double start_range_m, double end_range_m);
+// A straight approach in time: from the start range at t = 0 to the end range at duration_s,
+// sampled by `frames` frames at the options' frame rate (the last at or just before the end).
+// Motion is defined in time, so a faster camera samples the same approach more densely.
+struct ApproachTiming final {
+  double duration_s = 0.0;
+  std::size_t frames = 0;
+  // 0 at the start, 1 at the end (and after it).
+  double progressAt(double time_s) const;
+};
+// `options.frames` when set fixes the frames, the motion lasting until the last of them; else,
+// with approach_speed_mps (when `speed_applies`), the time to close from start to end at that
+// speed; else `default_duration_s`.
+ApproachTiming approachTiming(const ScenarioOptions& options, double start_range_m, double end_range_m,
+                              double default_duration_s, bool speed_applies = true);
+// The range of a straight approach from start to end at `progress` (0..1).
+double approachRange_m(double progress, double start_range_m, double end_range_m);
 // A sinusoidal sway (or heave) that grows with range up to a limit: min(limit, per_range x
 // range) x sin(2 pi t / period + phase), the motion of a vehicle holding station less well far out.
 double rangeScaledOscillation_m(double range_m, double per_range, double limit_m, double time_s, double period_s,
