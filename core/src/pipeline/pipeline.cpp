@@ -494,6 +494,7 @@ void Pipeline::track(const Frame* frame, double frame_time_s, double applied_exp
     if (last_pose_) input.range_m = last_pose_->range_m();
     input.led_count = components_.uuv.leds.size();
     input.image_size_px = image_size;
+    input.scene_scale = sceneScale(&components_.camera);
     // Active search: the recent pose says where the LEDs are (the UUV moves a few pixels a
     // frame; the tracker's search radius covers that).
     if (search_pose_ && tracker_->settings().search_radius_px > 0.0 &&

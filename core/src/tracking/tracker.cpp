@@ -74,8 +74,9 @@ Status Tracker::applySettings(const ParameterSet& base, const ParameterSet& trac
   merged.merge(tracker_overrides);
   auto settings = trackerSettingsFrom(merged);
   if (!settings) return settings.status();
-  const bool rebuild = !controller_ || !sameController(settings.value(), settings_);
-  settings_ = std::move(settings).value();
+  TrackerSettings scaled = scaledToScene(std::move(settings).value(), scene_scale_);
+  const bool rebuild = !controller_ || !sameController(scaled, settings_);
+  settings_ = std::move(scaled);
   tracker_overrides_ = tracker_overrides;
   if (rebuild) {
     if (settings_.exposure_controller == ExposureControllerKind::Band) {
@@ -169,6 +170,12 @@ TrackerOutput Tracker::update(const TrackerInput& input) {
                            " s): tracker reset");
     reset();
   }
+  if (std::isfinite(input.scene_scale) && input.scene_scale > 0.0 && input.scene_scale != scene_scale_) {
+    scene_scale_ = input.scene_scale;
+    if (Status status = applySettings(base_, tracker_overrides_); !status) {
+      early_events.push_back("camera scale " + fixed(scene_scale_, 3) + ": tracker settings kept: " + status.message());
+    }
+  }
   if (!last_time_s_) state_since_s_ = now_s;
   last_interval_s_ = last_time_s_ ? now_s - *last_time_s_ : 0.0;
   last_time_s_ = now_s;
@@ -225,6 +232,7 @@ void Tracker::transition(Step& step, TrackerState next, const std::string& reaso
   switch (next) {
     case TrackerState::Initializing:
       associator_.clear();
+      ambient_ceiling_us_.reset();
       init_started_ = false;
       init_hold_since_s_.reset();
       schedule_value_.reset();
@@ -269,6 +277,11 @@ void Tracker::handleInitializing(Step& step) {
     }
   }
   if (!step.settled) return;
+
+  // The exposure search exists to reject ambient light and marine life; LED-like points that
+  // fit the UUV's layout need no such rejection, so a UUV already in view is taken at once.
+  associate(step);
+  if (confirmByModelFit(step)) return;
 
   // A UUV already in view and closing keeps brightening: shortening would chase it for ever.
   // After init_timeout_s the exposure reached is held and acquisition starts anyway.
@@ -657,8 +670,45 @@ void Tracker::updateWatchedBlob() {
   watched_track_id_ = best->track.id;
 }
 
+// The clutter answered a cut when its summed certainty fell by at least a tenth (pixel noise
+// moves it by less).
+constexpr double kClutterAnsweredRatio = 0.9;
+
+bool Tracker::holdBelowAmbient(Step& step) {
+  std::vector<bool> tracked(step.detections.size(), false);
+  for (const auto& led : associator_.tracks()) {
+    const int index = led.track.detection_index;
+    if (led.track.confirmed && index >= 0 && static_cast<std::size_t>(index) < tracked.size())
+      tracked[static_cast<std::size_t>(index)] = true;
+  }
+  std::size_t untracked = 0;
+  double clutter_certainty = 0.0;
+  for (std::size_t i = 0; i < step.detections.size(); ++i) {
+    if (tracked[i] || step.detections[i].certainty < settings_.acquiring_min_certainty) continue;
+    ++untracked;
+    clutter_certainty += step.detections[i].certainty;
+  }
+  if (untracked <= std::max<std::size_t>(1, step.input.led_count)) return false;
+  const double applied = step.input.applied_exposure_us;
+  const double ceiling_us = std::max(step.limits.min_us, applied * settings_.init_exposure_step);
+  // Below the ceiling already: lower it again only while the clutter answers (ambient light
+  // dims with the exposure; a field of lamps does not, and chasing it would lose the LEDs).
+  if (ambient_ceiling_us_ && applied <= *ambient_ceiling_us_ * (1.0 + settings_.exposure_settle_tolerance) &&
+      clutter_certainty >= kClutterAnsweredRatio * ambient_clutter_certainty_)
+    return false;
+  ambient_ceiling_us_ = ambient_ceiling_us_ ? std::min(*ambient_ceiling_us_, ceiling_us) : ceiling_us;
+  ambient_clutter_certainty_ = clutter_certainty;
+  step.output.events.push_back(plural(untracked, "untracked candidate") + " at " + appliedExposureText(step.input) +
+                               ": the ambient light is up; exposure kept at or below " +
+                               fixed(*ambient_ceiling_us_, 0) + " us");
+  if (const auto lower = limitedCommand(*ambient_ceiling_us_, applied, step.limits)) command(step, *lower);
+  controller_->reset();
+  return true;
+}
+
 void Tracker::runExposureController(Step& step) {
   if (!step.can_command || !step.settled) return;
+  if (holdBelowAmbient(step)) return;
   ExposureMeasurement measurement;
   measurement.frame_time_s = step.now_s;
   measurement.applied_exposure_us = step.input.applied_exposure_us;
@@ -670,14 +720,22 @@ void Tracker::runExposureController(Step& step) {
     measurement.peak_fraction = blob->full_scale > 0.0 ? blob->peak_intensity / blob->full_scale : 0.0;
     measurement.saturated_fraction = blob->saturated_fraction;
   }
-  if (const auto next = controller_->update(measurement, step.limits)) command(step, *next);
+  if (auto next = controller_->update(measurement, step.limits)) {
+    if (ambient_ceiling_us_ && *next > *ambient_ceiling_us_) {
+      next = *ambient_ceiling_us_ > step.input.applied_exposure_us
+                 ? limitedCommand(*ambient_ceiling_us_, step.input.applied_exposure_us, step.limits)
+                 : std::nullopt;
+    }
+    if (next) command(step, *next);
+  }
 }
 
 void Tracker::raiseExposureWhileLost(Step& step) {
   if (!step.can_command || !step.settled) return;
   const double applied = step.input.applied_exposure_us;
-  const double ceiling_us =
+  double ceiling_us =
       std::min(step.limits.max_us, std::max(lost_start_exposure_us_, step.limits.min_us) * settings_.lost_max_exposure_factor);
+  if (ambient_ceiling_us_) ceiling_us = std::min(ceiling_us, std::max(*ambient_ceiling_us_, step.limits.min_us));
   const double elapsed_s = step.now_s - lost_last_step_s_;
   if (applied >= ceiling_us || elapsed_s <= 0.0) return;
   const double next = std::min(ceiling_us, applied * std::pow(settings_.lost_exposure_rate_per_s, elapsed_s));
@@ -763,7 +821,8 @@ std::optional<double> Tracker::trackedSeparationPx() const {
 void Tracker::updateSchedule(Step& step) {
   if (schedule_.by == ScheduleVariable::SeparationPx) {
     if (state_ == TrackerState::Tracking) {
-      if (const auto separation = trackedSeparationPx()) schedule_value_ = *separation;
+      // In the reference camera's pixels, as the stages' bounds are declared.
+      if (const auto separation = trackedSeparationPx()) schedule_value_ = *separation / scene_scale_;
     }
   } else if (step.input.range_m && std::isfinite(*step.input.range_m) && *step.input.range_m > 0.0) {
     schedule_value_ = *step.input.range_m;

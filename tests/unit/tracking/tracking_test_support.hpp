@@ -51,6 +51,7 @@ class TrackerDriver final {
   bool exposure_control = true;     // false: a recording
   bool exposure_known = true;       // false: a video file, exposure_us means nothing
   std::size_t led_count = 5;
+  double scene_scale = 1.0;         // the camera's focal length over the reference camera's
   std::vector<cv::Point2d> expected_led_px;  // where "the pose" puts the LEDs (active search)
   std::function<core::ModelFit(const std::vector<std::size_t>&)> fit_model;  // model-vouched acquisition
   std::vector<std::string> events;  // all events so far
@@ -68,6 +69,7 @@ class TrackerDriver final {
     input.exposure_control = exposure_control;
     input.exposure_known = exposure_known;
     input.led_count = led_count;
+    input.scene_scale = scene_scale;
     input.image_size_px = cv::Size(696, 520);
     input.expected_led_px = expected_led_px;
     input.fit_model = fit_model;

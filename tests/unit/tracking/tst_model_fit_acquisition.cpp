@@ -1,5 +1,5 @@
 // Model-vouched acquisition: tentative tracks that the UUV model fits together are confirmed at
-// once in Acquiring, while clutter, a passing light and poor or ambiguous
+// once in Initializing and Acquiring, while clutter, a passing light and poor or ambiguous
 // fits wait for the ordinary persistence rule (or never become tracks). The fit itself is the
 // pipeline's (identification and the solver); here it is a stand-in that accepts exactly the
 // detections at a known layout's image positions, so the tracker's rule is what is tested.
@@ -137,20 +137,50 @@ class TestModelFitAcquisition final : public QObject {
       QVERIFY2(std::hypot(track.position_px.x - lamp.x, track.position_px.y - lamp.y) > 1.0, "the lamp is still followed");
   }
 
-  // Initializing shortens the exposure while anything is seen: Tracking begun there would start
-  // far too bright, so the fit is not tried until Acquiring holds the exposure.
-  void initializingNeverFits() {
+  // A UUV already in view while Initializing shortens the exposure: the search exists to shed
+  // ambient light and marine life, which no layout explains, so tracks that fit the model go
+  // straight to Tracking once they have persisted, at the exposure reached, with no hold and no
+  // Acquiring wait.
+  void initializingTakesAFittingUuv() {
     TrackerDriver driver;
     const auto leds = crossPattern();
-    std::vector<Detection> detections = syntheticLeds(leds, 0.8);
+    std::vector<cv::Point2d> scene = leds;
+    for (const auto& p : clutterPoints()) scene.push_back(p);
+    std::vector<Detection> detections = syntheticLeds(scene, 0.8);
     LayoutFit layout(leds);
     layout.detections = &detections;
+    layout.clock_s = &driver.time_s;
     driver.fit_model = [&layout](const std::vector<std::size_t>& c) { return layout(c); };
-    for (int i = 0; i < 200 && driver.tracker.state() == TrackerState::Initializing; ++i) {
-      driver.step(detections);
-      if (driver.tracker.state() == TrackerState::Initializing) QVERIFY(layout.calls.empty());
+    TrackerOutput output;
+    for (int i = 0; i < 50 && output.state == TrackerState::Initializing; ++i) output = driver.step(detections);
+    QVERIFY(output.state == TrackerState::Tracking);
+    QVERIFY(driver.sawEvent("Initializing -> Tracking: 4 tracks fit the UUV model"));
+    // Within the fit's persistence (0.5 s) of the first settled frame, two frames of slack.
+    QVERIFY(driver.time_s <= 0.5 + 3.0 * driver.frame_interval_s + 1e-9);
+    QCOMPARE(output.tracks.size(), leds.size());
+    for (const auto& track : output.tracks) {
+      const bool is_led = std::any_of(leds.begin(), leds.end(), [&](const cv::Point2d& p) {
+        return std::hypot(p.x - track.position_px.x, p.y - track.position_px.y) <= 0.5;
+      });
+      QVERIFY2(is_led, "a clutter blob was confirmed");
     }
-    QVERIFY(driver.tracker.state() != TrackerState::Initializing);
+  }
+
+  // Without a layout to fit (clutter only, or the fit refusing), Initializing runs as before:
+  // it shortens, holds, and hands over to Acquiring, never to Tracking.
+  void initializingWithoutAFitShortensAndHolds() {
+    TrackerDriver driver;
+    std::vector<Detection> detections = syntheticLeds(clutterPoints(), 0.8);
+    LayoutFit layout(crossPattern());
+    layout.detections = &detections;
+    driver.fit_model = [&layout](const std::vector<std::size_t>& c) { return layout(c); };
+    TrackerOutput output;
+    for (int i = 0; i < 400 && output.state == TrackerState::Initializing; ++i) output = driver.step(detections);
+    QVERIFY(output.state == TrackerState::Acquiring);
+    QVERIFY(!layout.calls.empty());  // offered, and refused
+    QVERIFY(!driver.sawEvent("fit the UUV model"));
+    QVERIFY(driver.commands_us.size() > 3);
+    QVERIFY(driver.exposure_us < 1000.0);  // shortened below where it started
   }
 
   // A fit that does not vouch: too large a reprojection error, an ambiguous pose, too few LEDs

@@ -662,6 +662,90 @@ class TestTracker final : public QObject {
     QCOMPARE(output.min_certainty, schedule.stages.back().parameters.at("tracker").getDouble("min_certainty", -1.0));
   }
 
+  // The same configuration on a camera with twice the focal length: its pixel lengths and speeds
+  // double, its areas quadruple, and the stage schedule reads the LEDs' separation in the
+  // reference camera's pixels (120 px here is 60 px there: the middle stage, not the near one).
+  void settingsScaleWithTheCamera_data() {
+    QTest::addColumn<double>("scale");
+    QTest::addColumn<int>("stage");
+    QTest::newRow("reference camera") << 1.0 << 2;
+    QTest::newRow("twice the focal length") << 2.0 << 1;
+  }
+  void settingsScaleWithTheCamera() {
+    QFETCH(double, scale);
+    QFETCH(int, stage);
+    TrackerDriver driver;
+    driver.scene_scale = scale;
+    const StageSchedule schedule = docksight::fixtures::shippedSchedule();
+    QVERIFY(driver.tracker.setSchedule(schedule).isOk());
+    const TrackerSettings declared = defaultTrackerSettings();
+    driver.step({});
+    const TrackerSettings& in_force = driver.tracker.settings();
+    QCOMPARE(in_force.gate_px, declared.gate_px * scale);
+    QCOMPARE(in_force.search_radius_px, declared.search_radius_px * scale);
+    QCOMPARE(in_force.max_speed_px_s, declared.max_speed_px_s * scale);
+    QCOMPARE(in_force.report.low_area_px, declared.report.low_area_px * scale * scale);
+    QCOMPARE(in_force.band.high_area_px, declared.report.high_area_px * scale * scale);
+    QCOMPARE(in_force.persistence_s, declared.persistence_s);  // time is not scaled
+    QCOMPARE(driver.tracker.exposureController().targetLowAreaPx(), declared.report.low_area_px * scale * scale);
+    QVERIFY(driver.runToTracking(crossPattern({348.0, 260.0}, 60.0), 0.9));
+    TrackerOutput output;
+    for (int i = 0; i < 40; ++i) output = driver.step(syntheticLeds(crossPattern({348.0, 260.0}, 60.0), 0.9));
+    QVERIFY(output.state == TrackerState::Tracking);
+    const double expected = schedule.stages[static_cast<std::size_t>(stage)].parameters.at("tracker").getDouble("min_certainty", -1.0);
+    QCOMPARE(output.min_certainty, expected);
+  }
+
+  // More LED-like candidates than the UUV has LEDs outside the tracked ones: the exposure has
+  // reached the ambient light (daylit water at depth 3 m floods the image past a few hundred ms).
+  // The exposure is cut and kept below that ceiling, whatever the controller asks for later. A
+  // clutter that answers (ambient light dims with the exposure) is cut until it is gone; one that
+  // does not (lamps) is cut once and not chased.
+  void ambientLightSetsACeiling_data() {
+    QTest::addColumn<bool>("answers");
+    QTest::newRow("ambient light, dims with the exposure") << true;
+    QTest::newRow("lamps, do not dim") << false;
+  }
+  void ambientLightSetsACeiling() {
+    QFETCH(bool, answers);
+    TrackerDriver driver;
+    const auto leds = crossPattern();
+    QVERIFY(driver.runToTracking(leds));
+    const double flooded_us = driver.exposure_us;
+    const auto sceneAt = [&](double exposure_us) {
+      auto detections = syntheticLeds(leds, 0.9, 20.0);  // small: the controller wants more light
+      for (int i = 0; i < 8; ++i) {
+        const cv::Point2d p{40.0 + 70.0 * i, 450.0};
+        detections.push_back(answers ? ambientAt(p, exposure_us, 2.0 * flooded_us) : syntheticLed(p, 0.5, 30.0));
+      }
+      return detections;
+    };
+    auto output = driver.step(sceneAt(driver.exposure_us));
+    QVERIFY(driver.sawEvent("8 untracked candidates"));
+    QVERIFY(driver.sawEvent("the ambient light is up"));
+    QVERIFY(output.exposure_command_us.has_value());
+    const double ceiling_us = flooded_us * driver.tracker.settings().init_exposure_step;
+    QCOMPARE(*output.exposure_command_us, ceiling_us);
+    double highest_us = 0.0;
+    for (int i = 0; i < 60; ++i) {
+      output = driver.step(sceneAt(driver.exposure_us));
+      QVERIFY(output.state == TrackerState::Tracking);
+      highest_us = std::max(highest_us, driver.exposure_us);
+    }
+    QVERIFY(highest_us <= ceiling_us * (1.0 + 1e-9));
+    const auto cuts = std::count_if(driver.events.begin(), driver.events.end(), [](const std::string& e) {
+      return e.find("the ambient light is up") != std::string::npos;
+    });
+    if (answers) {
+      QVERIFY(cuts >= 2);  // cut until the ambient blobs fall below the acquiring certainty
+      QVERIFY(driver.exposure_us <= 0.2 * flooded_us);
+    } else {
+      QCOMPARE(cuts, static_cast<long>(1));
+      QVERIFY(driver.exposure_us >= 0.5 * ceiling_us);
+    }
+    QCOMPARE(output.tracks.size(), leds.size());
+  }
+
   void parameterValidation() {
     Tracker tracker;
     Status unknown = tracker.setParameters(parameters({{"no_such_parameter", 1.0}}));

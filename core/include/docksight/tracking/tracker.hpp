@@ -72,6 +72,9 @@ struct TrackerInput final {
   std::optional<double> range_m;                      // latest pose range, when known
   std::size_t led_count = 5;                          // LEDs on the UUV model
   cv::Size image_size_px{};                           // clips the regions of interest; 0: unknown
+  // The camera's focal length over the reference camera's (sceneScale): the settings' pixel
+  // sizes and the schedule's separation_px are the reference camera's (scaledToScene).
+  double scene_scale = 1.0;
   // Active search: where the last pose puts the model's LEDs in this frame (those the pose
   // says are clearly visible); empty when there is no recent pose. Used in Tracking only.
   std::vector<cv::Point2d> expected_led_px;
@@ -119,7 +122,8 @@ class Tracker final {
   void reset();                                       // back to Initializing
   TrackerState state() const { return state_; }
 
-  const TrackerSettings& settings() const { return settings_; }  // in force (base + schedule)
+  // In force: base + schedule, scaled to the camera of the last update (scaledToScene).
+  const TrackerSettings& settings() const { return settings_; }
   const StageSchedule& schedule() const { return schedule_; }
   const ExposureController& exposureController() const { return *controller_; }
 
@@ -145,6 +149,10 @@ class Tracker final {
   void transition(Step& step, TrackerState next, const std::string& reason);
   void command(Step& step, double exposure_us);
   void runExposureController(Step& step);
+  // True when more LED-like candidates than the UUV has LEDs are seen outside the tracked ones:
+  // the exposure has reached the ambient light (daylit water, lit fish), which then sets a
+  // ceiling below this exposure for the rest of the run (ambient_ceiling_us_).
+  bool holdBelowAmbient(Step& step);
   void raiseExposureWhileLost(Step& step);
   void fillOutput(Step& step);
   void buildRegionsOfInterest(Step& step);
@@ -156,6 +164,7 @@ class Tracker final {
   const TrackedLed* watchedBlob() const;
   void updateWatchedBlob();
 
+  double scene_scale_ = 1.0;                // settings_ are scaled to it (TrackerInput::scene_scale)
   ParameterSet base_;                      // configured values (every name present)
   ParameterSet tracker_overrides_;         // from the schedule, in force
   StageSchedule schedule_;
@@ -179,6 +188,8 @@ class Tracker final {
   double command_time_s_ = 0.0;
   std::optional<double> last_command_us_;     // last value emitted
 
+  std::optional<double> ambient_ceiling_us_;  // exposures at which the ambient light floods the image start here
+  double ambient_clutter_certainty_ = 0.0;   // untracked candidates' summed certainty at the last cut
   double lost_start_exposure_us_ = 0.0;
   double lost_last_step_s_ = 0.0;
   double last_confirmed_hit_s_ = 0.0;

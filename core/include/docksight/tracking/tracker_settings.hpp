@@ -30,9 +30,9 @@ struct TrackerSettings final {
   double acquire_drift_px{};
   double acquire_drift_speed_px_s{};
   std::size_t acquire_min_tracks{};
-  // Model-vouched acquisition (Acquiring): tentative tracks that fit the UUV
-  // model together are confirmed at once; the model's geometry, not a long wait, tells LEDs
-  // from clutter.
+  // Model-vouched acquisition (Initializing, Acquiring, and Tracking without a pose): tentative
+  // tracks that fit the UUV model together are confirmed at once; the model's geometry, not a
+  // long wait, tells LEDs from clutter.
   double model_fit_persistence_s{};
   std::size_t model_fit_min_leds{};
   double model_fit_max_rms_px{};
@@ -83,5 +83,11 @@ TrackerSettings defaultTrackerSettings();
 // `values` are checked against trackerSchema(); names not given take their defaults. Fails on
 // inconsistent combinations (e.g. the band's low area not below its high area).
 Result<TrackerSettings> trackerSettingsFrom(const ParameterSet& values);
+// The settings as they apply to a camera whose focal length is `scene_scale` times the
+// reference camera's (sceneScale in detection/scene_scale.hpp): the declared pixel lengths and
+// pixel speeds are the reference camera's and grow with the scale, areas with its square, so
+// one configuration serves a 696x520 and a 1392x1040 camera alike. A scale that is not finite
+// and positive leaves them as declared.
+TrackerSettings scaledToScene(TrackerSettings settings, double scene_scale);
 
 }  // namespace docksight::core
