@@ -1,6 +1,7 @@
 # Sources of the detection area, added to docksight_core.
 target_sources(docksight_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/blob_colour.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bloom_fragments.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/blob_finder.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/certainty.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/colour_contrast.cpp

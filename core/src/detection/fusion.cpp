@@ -14,6 +14,8 @@ const ParameterBinder<FusionParameters>& fusionParameterBinder() {
                     "Candidates less certain than this are dropped before merging"),
       Declare::real("halo_merge_factor", &FusionParameters::halo_merge_factor, 1.5, 0.0, 10.0, "",
                     "Candidates closer to a more certain LED than this times the radius of the glow around its saturated core are that LED (the ring of gradient hits around a halo; 0: separation_px alone)"),
+      Declare::flag("drop_bloom_fragments", &FusionParameters::drop_bloom_fragments, true,
+                       "Saturated detections joined to a larger saturated one by an unbroken saturated run of its image column (a CCD's bloom streak cut into blobs) are dropped"),
   });
   return binder;
 }

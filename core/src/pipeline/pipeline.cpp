@@ -8,6 +8,7 @@
 
 #include "detection_stage.hpp"
 #include "docksight/detection/fusion.hpp"
+#include "docksight/detection/bloom_fragments.hpp"
 #include "docksight/detection/scene_scale.hpp"
 #include "docksight/parameter_owners.hpp"
 #include "docksight/tracking/stage_schedule.hpp"
@@ -403,6 +404,7 @@ void Pipeline::runStages(const FramePtr& frame, FrameResult& result) {
   {
     auto timer = log.time("fusion");
     result.detections = fuseDetections(result.candidates, *fusion_, sceneScale(&components_.camera));
+    if (fusion_->drop_bloom_fragments) dropBloomFragments(result.detections, frame->image, frame->fullScale());
   }
   if (single_frame) {
     identification_->reset();  // a single frame is identified on its own

@@ -3,6 +3,7 @@ set(DETECTION_TEST_HELPERS reference_chain.hpp synthetic_scene.hpp)
 
 docksight_add_qtest(tst_certainty SOURCES tst_certainty.cpp)
 docksight_add_qtest(tst_fusion SOURCES tst_fusion.cpp)
+docksight_add_qtest(tst_bloom_fragments SOURCES tst_bloom_fragments.cpp)
 docksight_add_qtest(tst_detections_csv SOURCES tst_detections_csv.cpp)
 docksight_add_qtest(tst_blob_finder SOURCES tst_blob_finder.cpp ${DETECTION_TEST_HELPERS})
 docksight_add_qtest(tst_percentile SOURCES tst_percentile.cpp ${DETECTION_TEST_HELPERS})

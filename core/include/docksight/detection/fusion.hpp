@@ -16,6 +16,7 @@ struct FusionParameters final {
   double separation_px{};  // centroids closer than this are one LED
   double min_certainty{};  // candidates below are dropped before merging
   double halo_merge_factor{};  // candidates within this times a kept one's halo radius are that LED
+  bool drop_bloom_fragments{};  // dropBloomFragments after merging (the pipeline, which has the image)
 };
 
 const ParameterBinder<FusionParameters>& fusionParameterBinder();
