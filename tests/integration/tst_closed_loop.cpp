@@ -147,8 +147,11 @@ void TestClosedLoop::dockingApproachAt20mDepth() {
   const auto initializing = firstFrameIn(run, TrackerState::Initializing);
   const auto acquiring = firstFrameIn(run, TrackerState::Acquiring);
   const auto tracking = firstFrameIn(run, TrackerState::Tracking);
-  QVERIFY2(initializing && acquiring && tracking, qPrintable(stateTrace(run)));
-  QVERIFY(*initializing < *acquiring && *acquiring < *tracking);
+  // The report's order; Acquiring is skipped when the UUV already fits its layout while
+  // Initializing shortens the exposure (the model-vouched fit runs there too).
+  QVERIFY2(initializing && tracking, qPrintable(stateTrace(run)));
+  QVERIFY(*initializing < *tracking);
+  if (acquiring) QVERIFY(*initializing < *acquiring && *acquiring < *tracking);
 
   std::size_t tracking_frames = 0, in_band = 0;
   int identities = 0, wrong = 0, wrong_three = 0;

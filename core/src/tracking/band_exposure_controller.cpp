@@ -21,6 +21,7 @@ void BandExposureController::reset() {
   elasticity_ = 0.0;
   last_area_px_.reset();
   last_track_id_.reset();
+  previous_track_id_.reset();
   last_log_exposure_.reset();
   last_direction_ = 0;
   last_command_time_s_ = 0.0;
@@ -40,12 +41,15 @@ std::optional<double> BandExposureController::update(const ExposureMeasurement& 
   if (measurement.blob_track_id != last_track_id_) {
     // Another LED: its area is no response to the last exposure step (learn no slope from the
     // jump), and holding back a reversal made for the old LED would only keep the new one out
-    // of the band.
+    // of the band. Not so for a return to the LED watched just before: the reversal hold made
+    // for it still stands, or two LEDs handed back and forth would drive the exposure up and
+    // down on alternate frames.
     if (last_track_id_) {
       last_area_px_.reset();
       last_log_exposure_.reset();
-      last_direction_ = 0;
+      if (measurement.blob_track_id != previous_track_id_) last_direction_ = 0;
     }
+    previous_track_id_ = last_track_id_;
     // Growth is judged on the new LED's own area from here; where the exposure last helped stays.
     grew_area_px_ = area;
     last_track_id_ = measurement.blob_track_id;

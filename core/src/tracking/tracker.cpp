@@ -140,6 +140,7 @@ void Tracker::reset() {
   frames_in_state_ = 0;
   init_started_ = false;
   init_hold_since_s_.reset();
+  init_layout_wait_since_s_.reset();
   init_hold_note_.clear();
   pending_command_us_.reset();
   command_time_s_ = 0.0;
@@ -235,6 +236,7 @@ void Tracker::transition(Step& step, TrackerState next, const std::string& reaso
       ambient_ceiling_us_.reset();
       init_started_ = false;
       init_hold_since_s_.reset();
+      init_layout_wait_since_s_.reset();
       schedule_value_.reset();
       break;
     case TrackerState::Acquiring:
@@ -303,8 +305,10 @@ void Tracker::handleInitializing(Step& step) {
       }));
   const std::optional<double> shorter =
       step.can_command ? limitedCommand(applied * settings_.init_exposure_step, applied, step.limits) : std::nullopt;
+  if (candidates > 0 && shorter && waitForLayout(step)) return;
   if (candidates > 0 && shorter) {
     command(step, *shorter);
+    init_layout_wait_since_s_.reset();
     if (step.input.exposure_control) {
       init_hold_since_s_.reset();
       return;
@@ -328,6 +332,28 @@ void Tracker::handleInitializing(Step& step) {
     transition(step, TrackerState::Acquiring,
                init_hold_note_ + " for " + fixed(held_s, 1) + " s at " + appliedExposureText(step.input));
   }
+}
+
+bool Tracker::waitForLayout(const Step& step) {
+  if (!step.input.fit_model || settings_.model_fit_min_leds == 0) return false;
+  // Tracks that stay put and are seen this frame, not yet old enough for the fit.
+  const auto forming = static_cast<std::size_t>(
+      std::count_if(associator_.tracks().begin(), associator_.tracks().end(), [&](const TrackedLed& led) {
+        return led.track.consecutive_misses == 0 && led.persistedS(step.now_s) < settings_.model_fit_persistence_s &&
+               distance(led.last_measured_px, led.first_position_px) <=
+                   settings_.acquire_drift_px + settings_.acquire_drift_speed_px_s * led.persistedS(step.now_s);
+      }));
+  // Enough for a layout, and not a flood of clutter (the ambient light at a long exposure: the
+  // fit is offered at most the model's LEDs and two more, and shortening is what sheds it).
+  const std::size_t seen = forming + associator_.confirmedCount();
+  const bool layout_sized = seen >= settings_.model_fit_min_leds && seen <= step.input.led_count + 2;
+  if (!layout_sized) {
+    init_layout_wait_since_s_.reset();
+    return false;
+  }
+  if (!init_layout_wait_since_s_) init_layout_wait_since_s_ = step.now_s;
+  // Long enough for the fit to be tried once, with a frame to spare.
+  return step.now_s - *init_layout_wait_since_s_ < settings_.model_fit_persistence_s + 2.0 * last_interval_s_;
 }
 
 void Tracker::associate(Step& step) {

@@ -245,6 +245,36 @@ class TestBandExposureController final : public QObject {
     QCOMPARE(*down, *fresh_down);
   }
 
+  // Two LEDs handed back and forth (a detector finding one of them on alternate frames): the
+  // return to the LED watched just before is no new LED, and the reversal hold still stands, so
+  // the exposure does not go up and down on alternate frames.
+  void aReturnToTheLastLedKeepsTheHold() {
+    BandExposureSettings settings = defaultTrackerSettings().band;
+    settings.reverse_hold_s = 1.0;
+    BandExposureController controller(settings);
+    ExposureMeasurement m;
+    m.has_blob = true;
+    m.blob_track_id = 3;
+    m.applied_exposure_us = 100.0;
+    m.blob_area_px = 10.0;
+    const auto up = controller.update(m, {});
+    QVERIFY(up && *up > 100.0);
+    m.applied_exposure_us = *up;
+    m.blob_track_id = 4;  // another LED, too large: down at once
+    m.blob_area_px = 200.0;
+    m.frame_time_s = 0.1;
+    const auto down = controller.update(m, {});
+    QVERIFY(down && *down < m.applied_exposure_us);
+    m.applied_exposure_us = *down;
+    m.blob_track_id = 3;  // back to the first, small again: up is a reversal within the hold
+    m.blob_area_px = 10.0;
+    m.frame_time_s = 0.2;
+    QVERIFY(!controller.update(m, {}).has_value());
+    m.frame_time_s = 1.2;  // the hold is over
+    const auto again = controller.update(m, {});
+    QVERIFY(again && *again > m.applied_exposure_us);
+  }
+
   void limitsAndBadInput() {
     BandExposureController controller(defaultTrackerSettings().band);
     ExposureMeasurement m;

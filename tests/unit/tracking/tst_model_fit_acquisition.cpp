@@ -166,6 +166,46 @@ class TestModelFitAcquisition final : public QObject {
     }
   }
 
+  // The fins show only at the longest exposures (far away, in dark water) while the nose is seen
+  // at every one. Shortening each frame would pass those exposures in 0.3 s, before the fit's
+  // persistence; a layout-sized group of tracks forming holds the exposure for it, once.
+  void initializingWaitsForAFormingLayout_data() {
+    QTest::addColumn<bool>("fit_on");
+    QTest::newRow("fit on: waits, then Tracking") << true;
+    QTest::newRow("fit off: no wait") << false;
+  }
+  void initializingWaitsForAFormingLayout() {
+    QFETCH(bool, fit_on);
+    TrackerDriver driver;
+    if (!fit_on) QVERIFY(driver.tracker.setParameters(parameters({{"model_fit_min_leds", std::int64_t{0}}})).isOk());
+    const auto fins = crossPattern();
+    const cv::Point2d nose{300.0, 195.0};
+    std::vector<Detection> detections;
+    LayoutFit layout(fins);
+    layout.detections = &detections;
+    driver.fit_model = [&layout](const std::vector<std::size_t>& c) { return layout(c); };
+    double longest_held_us = 0.0;
+    TrackerOutput output;
+    for (int i = 0; i < 60 && output.state == TrackerState::Initializing; ++i) {
+      detections = syntheticLeds({nose}, 0.9);
+      if (driver.exposure_us >= 2.5e5) {
+        for (const auto& p : fins) detections.push_back(syntheticLed(p, 0.3, 10.0));
+        longest_held_us = std::max(longest_held_us, driver.exposure_us);
+      }
+      output = driver.step(detections);
+    }
+    if (fit_on) {
+      QVERIFY(output.state == TrackerState::Tracking);
+      QVERIFY(driver.sawEvent("Initializing -> Tracking: 4 tracks fit the UUV model"));
+      QCOMPARE(output.tracks.size(), fins.size());
+    } else {
+      QVERIFY(output.state != TrackerState::Tracking);
+      QVERIFY(layout.calls.empty());
+      QVERIFY(driver.exposure_us < 2.5e5);  // shortened straight past the fins' exposures
+    }
+    QVERIFY(longest_held_us > 0.0);
+  }
+
   // Without a layout to fit (clutter only, or the fit refusing), Initializing runs as before:
   // it shortens, holds, and hands over to Acquiring, never to Tracking.
   void initializingWithoutAFitShortensAndHolds() {

@@ -53,6 +53,7 @@ class BandExposureController final : public ExposureController {
   double elasticity_ = 0.0;
   std::optional<double> last_area_px_;
   std::optional<int> last_track_id_;  // the LED the last measurement watched
+  std::optional<int> previous_track_id_;  // the one it watched before that
   std::optional<double> last_log_exposure_;
   int last_direction_ = 0;  // +1 up, -1 down, 0 none yet
   double last_command_time_s_ = 0.0;

@@ -135,6 +135,10 @@ class Tracker final {
   void handleTracking(Step& step);
   void handleLost(Step& step);
   void associate(Step& step);
+  // Initializing: true while enough LED-like tracks to fit the layout are forming at this
+  // exposure (they stay put, not yet model_fit_persistence_s old): shortening now would dim the
+  // fin LEDs away before the fit could try them. Once per exposure, for that long at most.
+  bool waitForLayout(const Step& step);
   void confirmTracks(Step& step);
   // The persistence rule's "stays put": a track that left the spot it appeared at (beyond
   // acquire_drift_px + acquire_drift_speed_px_s x its age) starts again from where it is; true then.
@@ -183,6 +187,7 @@ class Tracker final {
   std::optional<double> init_hold_since_s_;
   double init_started_s_ = 0.0;
   std::string init_hold_note_;               // why the hold runs, for the event
+  std::optional<double> init_layout_wait_since_s_;  // Initializing waiting for a layout to persist
 
   std::optional<double> pending_command_us_;  // sent, not yet seen applied
   double command_time_s_ = 0.0;
