@@ -178,13 +178,16 @@ Result<TrackerSettings> trackerSettingsFrom(const ParameterSet& values) {
 TrackerSettings scaledToScene(TrackerSettings s, double scene_scale) {
   if (!std::isfinite(scene_scale) || scene_scale <= 0.0 || scene_scale == 1.0) return s;
   const double k = scene_scale;
-  const double k2 = scene_scale * scene_scale;
   for (double* length : {&s.acquire_drift_px, &s.acquire_drift_speed_px_s, &s.model_fit_max_rms_px, &s.gate_px,
                          &s.max_speed_px_s, &s.consistency_speed_px_s, &s.group_margin_px, &s.search_radius_px,
                          &s.lost_gate_growth_px_s, &s.roi_size_px}) {
     *length *= k;
   }
-  for (double* area : {&s.init_saturated_px, &s.report.low_area_px, &s.report.high_area_px}) *area *= k2;
+  // An LED's blob is a sharp core of a few pixels whatever the lens, inside a glow whose size
+  // is an angle: its area grows about in proportion to the focal length, not its square (on
+  // the 1392x1040 camera, twice the focal length, the square held blobs so large that the
+  // exposure ran to its limit; on the 500 px ring camera it starved the LEDs of light).
+  for (double* area : {&s.init_saturated_px, &s.report.low_area_px, &s.report.high_area_px}) *area *= k;
   return withDerivedValues(std::move(s));
 }
 

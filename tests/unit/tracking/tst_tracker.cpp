@@ -663,7 +663,7 @@ class TestTracker final : public QObject {
   }
 
   // The same configuration on a camera with twice the focal length: its pixel lengths and speeds
-  // double, its areas quadruple, and the stage schedule reads the LEDs' separation in the
+  // double, its blob areas too, and the stage schedule reads the LEDs' separation in the
   // reference camera's pixels (120 px here is 60 px there: the middle stage, not the near one).
   void settingsScaleWithTheCamera_data() {
     QTest::addColumn<double>("scale");
@@ -684,10 +684,10 @@ class TestTracker final : public QObject {
     QCOMPARE(in_force.gate_px, declared.gate_px * scale);
     QCOMPARE(in_force.search_radius_px, declared.search_radius_px * scale);
     QCOMPARE(in_force.max_speed_px_s, declared.max_speed_px_s * scale);
-    QCOMPARE(in_force.report.low_area_px, declared.report.low_area_px * scale * scale);
-    QCOMPARE(in_force.band.high_area_px, declared.report.high_area_px * scale * scale);
+    QCOMPARE(in_force.report.low_area_px, declared.report.low_area_px * scale);
+    QCOMPARE(in_force.band.high_area_px, declared.report.high_area_px * scale);
     QCOMPARE(in_force.persistence_s, declared.persistence_s);  // time is not scaled
-    QCOMPARE(driver.tracker.exposureController().targetLowAreaPx(), declared.report.low_area_px * scale * scale);
+    QCOMPARE(driver.tracker.exposureController().targetLowAreaPx(), declared.report.low_area_px * scale);
     QVERIFY(driver.runToTracking(crossPattern({348.0, 260.0}, 60.0), 0.9));
     TrackerOutput output;
     for (int i = 0; i < 40; ++i) output = driver.step(syntheticLeds(crossPattern({348.0, 260.0}, 60.0), 0.9));

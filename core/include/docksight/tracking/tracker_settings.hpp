@@ -85,7 +85,8 @@ TrackerSettings defaultTrackerSettings();
 Result<TrackerSettings> trackerSettingsFrom(const ParameterSet& values);
 // The settings as they apply to a camera whose focal length is `scene_scale` times the
 // reference camera's (sceneScale in detection/scene_scale.hpp): the declared pixel lengths and
-// pixel speeds are the reference camera's and grow with the scale, areas with its square, so
+// pixel speeds are the reference camera's and grow with the scale, blob areas in proportion too
+// (a sharp core of a few pixels inside an angular glow), so
 // one configuration serves a 696x520 and a 1392x1040 camera alike. A scale that is not finite
 // and positive leaves them as declared.
 TrackerSettings scaledToScene(TrackerSettings settings, double scene_scale);
