@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "docksight/tracking/band_exposure_controller.hpp"
@@ -17,6 +18,24 @@ namespace {
 
 double plantArea(double slope_px, double exposure_us, double threshold_exposure_us) {
   return std::max(0.0, slope_px * std::log(exposure_us / threshold_exposure_us));
+}
+
+// The reversal-hold cases: the default band with a 1 s hold, and a small blob (10 px at
+// 100 us, at time 0) that asks for more light.
+BandExposureSettings holdingOneSecond() {
+  BandExposureSettings settings = defaultTrackerSettings().band;
+  settings.reverse_hold_s = 1.0;
+  return settings;
+}
+
+ExposureMeasurement smallBlob(std::optional<int> track_id) {
+  ExposureMeasurement m;
+  m.has_blob = true;
+  m.blob_track_id = track_id;
+  m.applied_exposure_us = 100.0;
+  m.blob_area_px = 10.0;
+  m.frame_time_s = 0.0;
+  return m;
 }
 
 struct Run final {
@@ -197,14 +216,8 @@ class TestBandExposureController final : public QObject {
   }
 
   void noQuickReversal() {
-    BandExposureSettings settings = defaultTrackerSettings().band;
-    settings.reverse_hold_s = 1.0;
-    BandExposureController controller(settings);
-    ExposureMeasurement m;
-    m.has_blob = true;
-    m.applied_exposure_us = 100.0;
-    m.blob_area_px = 10.0;
-    m.frame_time_s = 0.0;
+    BandExposureController controller(holdingOneSecond());
+    ExposureMeasurement m = smallBlob(std::nullopt);
     const auto up = controller.update(m, {});
     QVERIFY(up && *up > 100.0);
     m.applied_exposure_us = *up;
@@ -219,14 +232,9 @@ class TestBandExposureController final : public QObject {
   // Another LED's blob is no response to the last step: the reversal hold made for the old
   // LED does not keep the new one out of the band, and no slope is learned from the jump.
   void anotherLedLiftsTheReversalHold() {
-    BandExposureSettings settings = defaultTrackerSettings().band;
-    settings.reverse_hold_s = 1.0;
+    const BandExposureSettings settings = holdingOneSecond();
     BandExposureController controller(settings);
-    ExposureMeasurement m;
-    m.has_blob = true;
-    m.blob_track_id = 3;
-    m.applied_exposure_us = 100.0;
-    m.blob_area_px = 10.0;
+    ExposureMeasurement m = smallBlob(3);
     const auto up = controller.update(m, {});
     QVERIFY(up && *up > 100.0);
     // Half a second later the watched blob is another LED's, far too large: down at once (for
@@ -249,14 +257,9 @@ class TestBandExposureController final : public QObject {
   // return to the LED watched just before is no new LED, and the reversal hold still stands, so
   // the exposure does not go up and down on alternate frames.
   void aReturnToTheLastLedKeepsTheHold() {
-    BandExposureSettings settings = defaultTrackerSettings().band;
-    settings.reverse_hold_s = 1.0;
+    const BandExposureSettings settings = holdingOneSecond();
     BandExposureController controller(settings);
-    ExposureMeasurement m;
-    m.has_blob = true;
-    m.blob_track_id = 3;
-    m.applied_exposure_us = 100.0;
-    m.blob_area_px = 10.0;
+    ExposureMeasurement m = smallBlob(3);
     const auto up = controller.update(m, {});
     QVERIFY(up && *up > 100.0);
     m.applied_exposure_us = *up;
