@@ -145,6 +145,8 @@ void Tracker::reset() {
   pending_command_us_.reset();
   command_time_s_ = 0.0;
   last_command_us_.reset();
+  ambient_ceiling_us_.reset();
+  ambient_clutter_certainty_ = 0.0;
   lost_start_exposure_us_ = 0.0;
   lost_last_step_s_ = 0.0;
   last_confirmed_hit_s_ = 0.0;
