@@ -342,8 +342,7 @@ bool Tracker::waitForLayout(const Step& step) {
   const auto forming = static_cast<std::size_t>(
       std::count_if(associator_.tracks().begin(), associator_.tracks().end(), [&](const TrackedLed& led) {
         return led.track.consecutive_misses == 0 && led.persistedS(step.now_s) < settings_.model_fit_persistence_s &&
-               distance(led.last_measured_px, led.first_position_px) <=
-                   settings_.acquire_drift_px + settings_.acquire_drift_speed_px_s * led.persistedS(step.now_s);
+               staysPut(led, step.now_s);
       }));
   // Enough for a layout, and not a flood of clutter (the ambient light at a long exposure: the
   // fit is offered at most the model's LEDs and two more, and shortening is what sheds it).
@@ -481,11 +480,15 @@ std::size_t Tracker::confirmedSeenFor(double now_s, double duration_s) const {
       }));
 }
 
-bool Tracker::restartIfMoved(TrackedLed& led, double now_s) const {
+bool Tracker::staysPut(const TrackedLed& led, double now_s) const {
   // "Staying put" allows the slow drift of a UUV holding station far away (its sway moves the
   // image a few px/s), not the faster crossing of marine life.
   const double allowed_drift_px = settings_.acquire_drift_px + settings_.acquire_drift_speed_px_s * led.persistedS(now_s);
-  if (distance(led.last_measured_px, led.first_position_px) <= allowed_drift_px) return false;
+  return distance(led.last_measured_px, led.first_position_px) <= allowed_drift_px;
+}
+
+bool Tracker::restartIfMoved(TrackedLed& led, double now_s) const {
+  if (staysPut(led, now_s)) return false;
   // It left its spot: it must stay put for the whole persistence time from here.
   led.first_position_px = led.last_measured_px;
   led.track.first_seen_s = now_s;

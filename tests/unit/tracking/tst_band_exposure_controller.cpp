@@ -257,8 +257,7 @@ class TestBandExposureController final : public QObject {
   // return to the LED watched just before is no new LED, and the reversal hold still stands, so
   // the exposure does not go up and down on alternate frames.
   void aReturnToTheLastLedKeepsTheHold() {
-    const BandExposureSettings settings = holdingOneSecond();
-    BandExposureController controller(settings);
+    BandExposureController controller(holdingOneSecond());
     ExposureMeasurement m = smallBlob(3);
     const auto up = controller.update(m, {});
     QVERIFY(up && *up > 100.0);

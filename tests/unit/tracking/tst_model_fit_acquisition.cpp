@@ -59,6 +59,25 @@ struct LayoutFit final {
 // Static clutter: a few blobs scattered away from the LEDs, as certain as the LEDs.
 std::vector<cv::Point2d> clutterPoints() { return {{100.0, 400.0}, {520.0, 90.0}, {610.0, 450.0}, {60.0, 60.0}}; }
 
+// The cross of four LEDs among the static clutter, every blob as certain, and a fit that takes
+// exactly the cross, wired into `driver`.
+struct LedsAmidClutter final {
+  explicit LedsAmidClutter(TrackerDriver& driver) : leds(crossPattern()), layout(leds) {
+    std::vector<cv::Point2d> scene = leds;
+    for (const auto& p : clutterPoints()) scene.push_back(p);
+    detections = syntheticLeds(scene, 0.8);
+    layout.detections = &detections;
+    layout.clock_s = &driver.time_s;
+    driver.fit_model = [this](const std::vector<std::size_t>& c) { return layout(c); };
+  }
+  LedsAmidClutter(const LedsAmidClutter&) = delete;  // the driver's fit refers to this one
+  LedsAmidClutter& operator=(const LedsAmidClutter&) = delete;
+
+  std::vector<cv::Point2d> leds;
+  std::vector<Detection> detections;
+  LayoutFit layout;
+};
+
 }  // namespace
 
 class TestModelFitAcquisition final : public QObject {
@@ -78,14 +97,10 @@ class TestModelFitAcquisition final : public QObject {
     TrackerDriver driver;
     QVERIFY(driver.tracker.setParameters(parameters({{"model_fit_persistence_s", persistence_s}})).isOk());
     QVERIFY(driver.runToAcquiring());
-    const auto leds = crossPattern();
-    std::vector<cv::Point2d> scene = leds;
-    for (const auto& p : clutterPoints()) scene.push_back(p);
-    std::vector<Detection> detections = syntheticLeds(scene, 0.8);
-    LayoutFit layout(leds);
-    layout.detections = &detections;
-    layout.clock_s = &driver.time_s;
-    driver.fit_model = [&layout](const std::vector<std::size_t>& c) { return layout(c); };
+    LedsAmidClutter scene(driver);
+    const auto& leds = scene.leds;
+    const auto& detections = scene.detections;
+    const LayoutFit& layout = scene.layout;
     const double start_s = driver.time_s;
     TrackerOutput output;
     for (int i = 0; i < 100 && output.state != TrackerState::Tracking; ++i) output = driver.step(detections);
@@ -143,14 +158,9 @@ class TestModelFitAcquisition final : public QObject {
   // Acquiring wait.
   void initializingTakesAFittingUuv() {
     TrackerDriver driver;
-    const auto leds = crossPattern();
-    std::vector<cv::Point2d> scene = leds;
-    for (const auto& p : clutterPoints()) scene.push_back(p);
-    std::vector<Detection> detections = syntheticLeds(scene, 0.8);
-    LayoutFit layout(leds);
-    layout.detections = &detections;
-    layout.clock_s = &driver.time_s;
-    driver.fit_model = [&layout](const std::vector<std::size_t>& c) { return layout(c); };
+    LedsAmidClutter scene(driver);
+    const auto& leds = scene.leds;
+    const auto& detections = scene.detections;
     TrackerOutput output;
     for (int i = 0; i < 50 && output.state == TrackerState::Initializing; ++i) output = driver.step(detections);
     QVERIFY(output.state == TrackerState::Tracking);

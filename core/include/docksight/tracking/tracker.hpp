@@ -140,8 +140,10 @@ class Tracker final {
   // fin LEDs away before the fit could try them. Once per exposure, for that long at most.
   bool waitForLayout(const Step& step);
   void confirmTracks(Step& step);
-  // The persistence rule's "stays put": a track that left the spot it appeared at (beyond
-  // acquire_drift_px + acquire_drift_speed_px_s x its age) starts again from where it is; true then.
+  // The persistence rule's "stays put": within acquire_drift_px + acquire_drift_speed_px_s x its
+  // age of the spot it appeared at.
+  bool staysPut(const TrackedLed& led, double now_s) const;
+  // A track that did not stay put starts again from where it is; true then.
   bool restartIfMoved(TrackedLed& led, double now_s) const;
   // Model-vouched acquisition; true when it confirmed tracks and went to Tracking.
   bool confirmByModelFit(Step& step);
