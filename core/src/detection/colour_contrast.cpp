@@ -15,6 +15,13 @@ namespace {
 // point sits just below it.
 int clipLevel(double full_scale) { return static_cast<int>(std::floor(full_scale * (1.0 - 2.0 / 255.0))); }
 
+// A colourless region smaller than this is a speck, too small to show a core's shape: where a
+// surface lit through water of the LED's hue turns white, noise leaves such specks at its edge.
+constexpr int kMinCoreArea_px = 4;
+// An LED's disc clipped in its colour reaches about three core radii (3 to 5 times the core's
+// area on the pool scenes, near and far); an area clipped far beyond that is a lit surface.
+constexpr int kMaxDiscToCoreArea = 10;
+
 // How many pixels of the run [begin, end) of the next or previous row touch column c (8-connected):
 // those in [c - 1, c + 1].
 inline int touching(int c, int begin, int end) { return std::max(0, std::min(c + 1, end - 1) - std::max(c - 1, begin) + 1); }
@@ -22,15 +29,43 @@ inline int touching(int c, int begin, int end) { return std::max(0, std::min(c +
 }  // namespace
 
 template <typename Pixel>
-void ColourContrast::contrastPass(const cv::Mat& bgr, int colour_index, int clip_level, cv::Mat& out) {
+void ColourContrast::contrastPass(const cv::Mat& bgr, int colour_index, int clip_level, int known_contrast,
+                                  cv::Mat& out) {
   const int width = bgr.cols;
   clipped_row_.resize(static_cast<std::size_t>(width));
+  colourless_row_.resize(static_cast<std::size_t>(width));
   runs_.reset(bgr.rows);
+  clip_runs_.reset(bgr.rows);
   for (int y = 0; y < bgr.rows; ++y) {
-    if (detail::contrastRow(bgr.ptr<Pixel>(y), width, colour_index, clip_level, out.ptr<Pixel>(y),
-                            clipped_row_.data())) {
-      runs_.addRow(y, clipped_row_.data(), width);
+    if (detail::contrastRow(bgr.ptr<Pixel>(y), width, colour_index, clip_level, known_contrast, out.ptr<Pixel>(y),
+                            clipped_row_.data(), colourless_row_.data())) {
+      clip_runs_.addRow(y, clipped_row_.data(), width);
+      runs_.addRow(y, colourless_row_.data(), width);
     }
+  }
+}
+
+// The area clipped in the LED's channel around each colourless region, and the colourless
+// area inside each such clipped area.
+void ColourContrast::measureClipAreas() {
+  clip_runs_.join();
+  const std::vector<PixelRuns::Run>& clip_runs = clip_runs_.runs();
+  clip_area_.assign(clip_runs.size(), 0);
+  colourless_in_clip_.assign(clip_runs.size(), 0);
+  for (std::size_t i = 0; i < clip_runs.size(); ++i) {
+    clip_area_[static_cast<std::size_t>(clip_runs_.root(static_cast<int>(i)))] += clip_runs[i].end - clip_runs[i].begin;
+  }
+  // Every colourless run lies inside one clipped run of its row (colourless pixels are clipped).
+  const std::vector<PixelRuns::Run>& runs = runs_.runs();
+  clip_root_of_run_.resize(runs.size());
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const PixelRuns::Run& run = runs[r];
+    int k = clip_runs_.firstOfRow(run.y);
+    const int last = clip_runs_.firstOfRow(run.y + 1);
+    while (k + 1 < last && clip_runs[static_cast<std::size_t>(k)].end <= run.begin) ++k;
+    const int root = clip_runs_.root(k);
+    clip_root_of_run_[r] = root;
+    colourless_in_clip_[static_cast<std::size_t>(root)] += run.end - run.begin;
   }
 }
 
@@ -54,6 +89,7 @@ template <typename Pixel>
 void ColourContrast::fillClippedRegions(cv::Mat& out, int full_scale, double min_ring_contrast) {
   const int width = out.cols, height = out.rows;
   labelRegions();
+  measureClipAreas();
   const std::vector<PixelRuns::Run>& runs = runs_.runs();
   ring_sums_.assign(regions_.size(), 0);
   ring_counts_.assign(regions_.size(), 0);
@@ -110,21 +146,51 @@ void ColourContrast::fillClippedRegions(cv::Mat& out, int full_scale, double min
       ring_counts_[region] += count;
     }
   }
+  clip_root_of_region_.assign(regions_.size(), 0);
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    ClippedRegion& region = regions_[static_cast<std::size_t>(region_of_run_[r])];
+    region.area_px += runs[r].end - runs[r].begin;
+    if (runs_.root(static_cast<int>(r)) != static_cast<int>(r)) continue;
+    const auto clip = static_cast<std::size_t>(clip_root_of_run_[r]);
+    region.clip_area_px = clip_area_[clip];
+    region.colourless_in_clip_px = colourless_in_clip_[clip];
+    clip_root_of_region_[static_cast<std::size_t>(region_of_run_[r])] = static_cast<int>(clip);
+  }
   for (std::size_t i = 0; i < regions_.size(); ++i) {
     ClippedRegion& region = regions_[i];
     const long long count = ring_counts_[i];
     region.ring_contrast = count > 0 ? static_cast<double>(ring_sums_[i]) / static_cast<double>(count) : 0.0;
-    // A region with no ring fills the whole frame: nothing says it is an LED.
-    region.led_core = count > 0 && region.ring_contrast >= min_ring_contrast;
+    // A region with no ring fills the whole frame: nothing says it is an LED. Near, an LED's
+    // white core is ringed by the blend into its halo, whose contrast is low although the halo
+    // beyond it is clipped in the LED's colour; a white surface is clipped white almost to its
+    // edge.
+    const bool coloured_halo = region.clip_area_px - region.colourless_in_clip_px >= region.colourless_in_clip_px;
+    region.led_core = count > 0 && region.area_px >= kMinCoreArea_px &&
+                      (region.ring_contrast >= min_ring_contrast || coloured_halo);
+  }
+  core_area_in_clip_.assign(clip_area_.size(), 0);
+  for (std::size_t i = 0; i < regions_.size(); ++i) {
+    if (regions_[i].led_core) core_area_in_clip_[static_cast<std::size_t>(clip_root_of_region_[i])] += regions_[i].area_px;
   }
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const PixelRuns::Run& run = runs[r];
     ClippedRegion& region = regions_[static_cast<std::size_t>(region_of_run_[r])];
-    region.area_px += run.end - run.begin;
     const Pixel fill = region.led_core ? static_cast<Pixel>(full_scale)
                                        : static_cast<Pixel>(std::lround(region.ring_contrast));
     Pixel* row = out.ptr<Pixel>(run.y);
     std::fill(row + run.begin, row + run.end, fill);
+  }
+  // An area clipped in the LED's colour around cores, at most kMaxDiscToCoreArea times their
+  // area, is their LED's saturated disc: the blend from the halo into the white core
+  // understates the contrast, and left so it would cut the halo off the core as a ring of
+  // fragments. An area far larger than its cores (LEDs whose halos touch a surface lit in
+  // their colour) keeps its measured contrast.
+  const std::vector<PixelRuns::Run>& clip_runs = clip_runs_.runs();
+  for (std::size_t r = 0; r < clip_runs.size(); ++r) {
+    const auto clip = static_cast<std::size_t>(clip_runs_.root(static_cast<int>(r)));
+    if (core_area_in_clip_[clip] == 0 || clip_area_[clip] > kMaxDiscToCoreArea * core_area_in_clip_[clip]) continue;
+    Pixel* row = out.ptr<Pixel>(clip_runs[r].y);
+    std::fill(row + clip_runs[r].begin, row + clip_runs[r].end, static_cast<Pixel>(full_scale));
   }
 }
 
@@ -136,11 +202,14 @@ void ColourContrast::compute(const cv::Mat& bgr, int colour_index, double full_s
   const int clip_level = clipLevel(full_scale);
   const int scale = static_cast<int>(full_scale);
   const double min_ring = min_ring_contrast_fraction * full_scale;
+  // A pixel clipped in the LED's channel that still shows this contrast is known to hold the
+  // LED's colour (a halo, a surface lit through water of the LED's hue) and keeps it.
+  const int known_contrast = static_cast<int>(std::ceil(min_ring));
   if (sixteen) {
-    contrastPass<std::uint16_t>(bgr, colour_index, clip_level, out);
+    contrastPass<std::uint16_t>(bgr, colour_index, clip_level, known_contrast, out);
     if (!runs_.runs().empty()) fillClippedRegions<std::uint16_t>(out, scale, min_ring);
   } else {
-    contrastPass<std::uint8_t>(bgr, colour_index, clip_level, out);
+    contrastPass<std::uint8_t>(bgr, colour_index, clip_level, known_contrast, out);
     if (!runs_.runs().empty()) fillClippedRegions<std::uint8_t>(out, scale, min_ring);
   }
 }

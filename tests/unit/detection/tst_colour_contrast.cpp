@@ -1,8 +1,10 @@
 // The colour-contrast channel equals its per-pixel definition, pixel for pixel and region for
-// region: C - max(O1, O2) clipped at 0; 8-connected regions where C clipped, numbered by their
-// first pixel in raster order; each region's ring the unclipped 8-neighbours of its pixels
-// (counted once per clipped pixel they border), its mean deciding full scale or the ring's
-// contrast. The reference below is that definition written plainly with OpenCV; the channel
+// region: C - max(O1, O2) clipped at 0; 8-connected colourless regions (C clipped and less
+// contrast than the core's), numbered by their first pixel in raster order; each region's ring
+// the other 8-neighbours of its pixels (counted once per colourless pixel they border); a
+// region of at least 4 pixels is a core (full scale) when its ring mean reaches the core's
+// contrast or the area where C clipped around it is mostly coloured, else it takes its ring's
+// contrast; a clipped area at most ten times its cores' area becomes full scale. The reference below is that definition written plainly with OpenCV; the channel
 // computes it by runs, and must not differ in a single pixel or ring mean.
 #include <QtTest>
 
@@ -35,28 +37,38 @@ Reference referenceContrast(const cv::Mat& bgr, int colour_index, double full_sc
   Reference reference;
   cv::subtract(led, others, reference.contrast);  // saturates at 0
   const int clip_level = static_cast<int>(std::floor(full_scale * (1.0 - 2.0 / 255.0)));
-  cv::Mat led_int;
+  const double min_ring = min_ring_fraction * full_scale;
+  const int known_contrast = static_cast<int>(std::ceil(min_ring));
+  cv::Mat led_int, contrast_int;
   led.convertTo(led_int, CV_32S);
-  const cv::Mat clipped = led_int >= clip_level;
-  cv::Mat labels;
-  const int count = cv::connectedComponents(clipped, labels, 8, CV_32S);
-  cv::Mat contrast_int;
   reference.contrast.convertTo(contrast_int, CV_32S);
-  // Per OpenCV label: first pixel (raster index), area, ring sums.
+  const cv::Mat clipped = led_int >= clip_level;
+  // Clipped pixels that still show the core's contrast keep it; the colourless rest is filled.
+  const cv::Mat colourless = clipped & (contrast_int < known_contrast);
+  cv::Mat labels, clip_labels;
+  const int count = cv::connectedComponents(colourless, labels, 8, CV_32S);
+  const int clip_count = cv::connectedComponents(clipped, clip_labels, 8, CV_32S);
+  // Per OpenCV label: first pixel (raster index), area, ring sums, clipped area it lies in.
   std::vector<long long> first(static_cast<std::size_t>(count), -1), sum(static_cast<std::size_t>(count), 0);
   std::vector<int> area(static_cast<std::size_t>(count), 0), ring(static_cast<std::size_t>(count), 0);
+  std::vector<int> clip_of(static_cast<std::size_t>(count), 0);
+  std::vector<int> clip_area(static_cast<std::size_t>(clip_count), 0), colourless_in_clip(static_cast<std::size_t>(clip_count), 0);
   for (int y = 0; y < bgr.rows; ++y) {
     for (int x = 0; x < bgr.cols; ++x) {
+      const int clip_label = clip_labels.at<int>(y, x);
+      if (clip_label != 0) ++clip_area[static_cast<std::size_t>(clip_label)];
       const int label = labels.at<int>(y, x);
       if (label == 0) continue;
       const std::size_t l = static_cast<std::size_t>(label);
       if (first[l] < 0) first[l] = static_cast<long long>(y) * bgr.cols + x;
       ++area[l];
+      clip_of[l] = clip_label;
+      ++colourless_in_clip[static_cast<std::size_t>(clip_label)];
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
           const int nx = x + dx, ny = y + dy;
           if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= bgr.cols || ny >= bgr.rows) continue;
-          if (clipped.at<std::uint8_t>(ny, nx) != 0) continue;
+          if (colourless.at<std::uint8_t>(ny, nx) != 0) continue;
           sum[l] += contrast_int.at<int>(ny, nx);
           ++ring[l];
         }
@@ -66,24 +78,36 @@ Reference referenceContrast(const cv::Mat& bgr, int colour_index, double full_sc
   std::map<long long, int> by_first;
   for (int label = 1; label < count; ++label) by_first[first[static_cast<std::size_t>(label)]] = label;
   std::vector<double> fill(static_cast<std::size_t>(count), 0.0);
+  std::vector<int> core_area_in_clip(static_cast<std::size_t>(clip_count), 0);
   for (const auto& [pixel, label] : by_first) {
     const std::size_t l = static_cast<std::size_t>(label);
+    const std::size_t c = static_cast<std::size_t>(clip_of[l]);
     ColourContrast::ClippedRegion region;
     region.area_px = area[l];
     region.ring_contrast = ring[l] > 0 ? static_cast<double>(sum[l]) / ring[l] : 0.0;
-    region.led_core = ring[l] > 0 && region.ring_contrast >= min_ring_fraction * full_scale;
+    region.clip_area_px = clip_area[c];
+    region.colourless_in_clip_px = colourless_in_clip[c];
+    const bool ringed_by_colour = region.ring_contrast >= min_ring;
+    const bool mostly_coloured_clip = clip_area[c] - colourless_in_clip[c] >= colourless_in_clip[c];
+    region.led_core = ring[l] > 0 && area[l] >= 4 && (ringed_by_colour || mostly_coloured_clip);
+    if (region.led_core) core_area_in_clip[c] += area[l];
     fill[l] = region.led_core ? full_scale : std::lround(region.ring_contrast);
     reference.regions.push_back(region);
   }
+  const auto set = [&](int y, int x, double value) {
+    if (reference.contrast.depth() == CV_16U) {
+      reference.contrast.at<std::uint16_t>(y, x) = static_cast<std::uint16_t>(value);
+    } else {
+      reference.contrast.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(value);
+    }
+  };
   for (int y = 0; y < bgr.rows; ++y) {
     for (int x = 0; x < bgr.cols; ++x) {
       const int label = labels.at<int>(y, x);
-      if (label == 0) continue;
-      if (reference.contrast.depth() == CV_16U) {
-        reference.contrast.at<std::uint16_t>(y, x) = static_cast<std::uint16_t>(fill[static_cast<std::size_t>(label)]);
-      } else {
-        reference.contrast.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(fill[static_cast<std::size_t>(label)]);
-      }
+      if (label != 0) set(y, x, fill[static_cast<std::size_t>(label)]);
+      // A clipped area at most ten times the cores inside it is their LED's saturated disc.
+      const std::size_t c = static_cast<std::size_t>(clip_labels.at<int>(y, x));
+      if (c != 0 && core_area_in_clip[c] > 0 && clip_area[c] <= 10 * core_area_in_clip[c]) set(y, x, full_scale);
     }
   }
   return reference;
@@ -165,6 +189,8 @@ class TestColourContrast final : public QObject {
         QVERIFY2(regions[i].ring_contrast == reference.regions[i].ring_contrast,
                  qPrintable(QString("region %1: ring %2, reference %3").arg(i).arg(regions[i].ring_contrast, 0, 'g', 17)
                                 .arg(reference.regions[i].ring_contrast, 0, 'g', 17)));
+        QCOMPARE(regions[i].clip_area_px, reference.regions[i].clip_area_px);
+        QCOMPARE(regions[i].colourless_in_clip_px, reference.regions[i].colourless_in_clip_px);
         QCOMPARE(regions[i].led_core, reference.regions[i].led_core);
       }
     }

@@ -381,6 +381,42 @@ class TestColourDetection final : public QObject {
     QCOMPARE(int(out.at<std::uint8_t>(2, 2)), 0);  // water: no blue contrast
   }
 
+  // Green LEDs in green water beside a white surface lit through that water: the surface clips
+  // in green as an LED's halo does. Clipped pixels that show the LED's colour keep their
+  // contrast, so an LED whose halo touches the surface keeps its core and halo and the surface
+  // its own lower contrast; a free LED's clipped disc becomes full scale; a speck of white
+  // noise on the surface is no core.
+  void aSurfaceClippedInTheLedsColourStaysApart() {
+    const cv::Scalar water(33, 107, 36), surface(126, 255, 171);
+    cv::Mat image(90, 120, CV_8UC3, water);
+    cv::circle(image, {45, 45}, 25, surface, cv::FILLED);
+    // Light adds: where the glow overlaps the surface, the brighter of the two shows.
+    const auto drawLed = [&](cv::Point centre) {
+      cv::Mat light(image.size(), image.type(), cv::Scalar::all(0));
+      cv::circle(light, centre, 10, cv::Scalar(50, 200, 45), cv::FILLED);   // glow
+      cv::circle(light, centre, 6, cv::Scalar(60, 255, 50), cv::FILLED);    // halo clipped in green
+      cv::circle(light, centre, 4, cv::Scalar(200, 255, 190), cv::FILLED);  // the blend into the core
+      cv::circle(light, centre, 3, cv::Scalar(255, 255, 255), cv::FILLED);  // white core
+      image = cv::max(image, light);
+    };
+    const cv::Point free_led(92, 45), touching_led(16, 45);
+    drawLed(free_led);
+    drawLed(touching_led);  // its clipped halo overlaps the surface's edge
+    image.at<cv::Vec3b>(40, 40) = cv::Vec3b(255, 255, 255);  // a speck on the surface
+    ColourContrast contrast;
+    cv::Mat out;
+    contrast.compute(image, 1, 255.0, 0.2, out);
+    const auto at = [&](int x, int y) { return int(out.at<std::uint8_t>(y, x)); };
+    QCOMPARE(at(free_led.x, free_led.y), 255);
+    QCOMPARE(at(free_led.x - 4, free_led.y), 255);  // the blend, inside the LED's clipped disc
+    QCOMPARE(at(free_led.x, free_led.y - 6), 255);  // the clipped halo
+    QCOMPARE(at(touching_led.x, touching_led.y), 255);
+    QCOMPARE(at(touching_led.x, touching_led.y - 6), 255 - 60);  // its halo, as measured
+    QCOMPARE(at(45, 45), 255 - 171);                             // the surface keeps its contrast
+    QVERIFY2(at(40, 40) < 255 - 171 + 10, "a speck of noise became a core");
+    QCOMPARE(at(5, 85), 107 - 36);  // the water
+  }
+
   // A round blob near the corner of a strongly distorted image is squashed; undone around the
   // blob, it is round again.
   void roundnessAfterUndistortion_data() {
