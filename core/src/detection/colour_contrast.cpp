@@ -21,6 +21,9 @@ constexpr int kMinCoreArea_px = 4;
 // An LED's disc clipped in its colour reaches about three core radii (3 to 5 times the core's
 // area on the pool scenes, near and far); an area clipped far beyond that is a lit surface.
 constexpr int kMaxDiscToCoreArea = 10;
+// One LED's core, split by a pixel of noise, makes at most two; more cores in one clipped area
+// are several LEDs whose halos touch a surface lit in their colour.
+constexpr int kMaxCoresOfOneLed = 2;
 
 // How many pixels of the run [begin, end) of the next or previous row touch column c (8-connected):
 // those in [c - 1, c + 1].
@@ -93,6 +96,8 @@ void ColourContrast::fillClippedRegions(cv::Mat& out, int full_scale, double min
   const std::vector<PixelRuns::Run>& runs = runs_.runs();
   ring_sums_.assign(regions_.size(), 0);
   ring_counts_.assign(regions_.size(), 0);
+  ring_coloured_.assign(regions_.size(), 0);
+  const auto coloured_level = static_cast<Pixel>(std::min<double>(std::ceil(min_ring_contrast), full_scale));
   // The ring of a region is every unclipped 8-neighbour of its pixels, counted once per clipped
   // pixel it borders. Unclipped pixels keep their contrast, so the order does not matter; the
   // sums are integers, exact as the mean is taken.
@@ -109,16 +114,18 @@ void ColourContrast::fillClippedRegions(cv::Mat& out, int full_scale, double min
     for (int r = first; r < last; ++r) {
       const PixelRuns::Run& run = runs[static_cast<std::size_t>(r)];
       const std::size_t region = static_cast<std::size_t>(region_of_run_[static_cast<std::size_t>(r)]);
-      long long sum = 0, count = 0;
+      long long sum = 0, count = 0, coloured = 0;
       // In its own row a run's neighbours are the pixels just beyond its ends (unclipped: runs
       // are maximal).
       if (run.begin > 0) {
         sum += here[run.begin - 1];
         ++count;
+        coloured += here[run.begin - 1] >= coloured_level;
       }
       if (run.end < width) {
         sum += here[run.end];
         ++count;
+        coloured += here[run.end] >= coloured_level;
       }
       const auto adjacent = [&](int ny, int& cursor, int cursor_last) {
         const Pixel* row = out.ptr<Pixel>(ny);
@@ -136,6 +143,7 @@ void ColourContrast::fillClippedRegions(cv::Mat& out, int full_scale, double min
             const int times = touching(c, run.begin, run.end);
             sum += static_cast<long long>(times) * row[c];
             count += times;
+            if (row[c] >= coloured_level) coloured += times;
           }
           if (c < hi) c = runs[static_cast<std::size_t>(k)].end;  // skip the clipped run
         }
@@ -144,6 +152,7 @@ void ColourContrast::fillClippedRegions(cv::Mat& out, int full_scale, double min
       if (y + 1 < height) adjacent(y + 1, below, below_last);
       ring_sums_[region] += sum;
       ring_counts_[region] += count;
+      ring_coloured_[region] += coloured;
     }
   }
   clip_root_of_region_.assign(regions_.size(), 0);
@@ -165,12 +174,19 @@ void ColourContrast::fillClippedRegions(cv::Mat& out, int full_scale, double min
     // beyond it is clipped in the LED's colour; a white surface is clipped white almost to its
     // edge.
     const bool coloured_halo = region.clip_area_px - region.colourless_in_clip_px >= region.colourless_in_clip_px;
+    // Most of the ring in the LED's colour, though its mean is not: a pixel or two of noise
+    // short of clipping beside the core read white.
+    const bool mostly_coloured_ring = 2 * ring_coloured_[i] >= count;
     region.led_core = count > 0 && region.area_px >= kMinCoreArea_px &&
-                      (region.ring_contrast >= min_ring_contrast || coloured_halo);
+                      (region.ring_contrast >= min_ring_contrast || mostly_coloured_ring || coloured_halo);
   }
   core_area_in_clip_.assign(clip_area_.size(), 0);
+  cores_in_clip_.assign(clip_area_.size(), 0);
   for (std::size_t i = 0; i < regions_.size(); ++i) {
-    if (regions_[i].led_core) core_area_in_clip_[static_cast<std::size_t>(clip_root_of_region_[i])] += regions_[i].area_px;
+    if (!regions_[i].led_core) continue;
+    const auto clip = static_cast<std::size_t>(clip_root_of_region_[i]);
+    core_area_in_clip_[clip] += regions_[i].area_px;
+    ++cores_in_clip_[clip];
   }
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const PixelRuns::Run& run = runs[r];
@@ -180,17 +196,38 @@ void ColourContrast::fillClippedRegions(cv::Mat& out, int full_scale, double min
     Pixel* row = out.ptr<Pixel>(run.y);
     std::fill(row + run.begin, row + run.end, fill);
   }
-  // An area clipped in the LED's colour around cores, at most kMaxDiscToCoreArea times their
-  // area, is their LED's saturated disc: the blend from the halo into the white core
-  // understates the contrast, and left so it would cut the halo off the core as a ring of
-  // fragments. An area far larger than its cores (LEDs whose halos touch a surface lit in
-  // their colour) keeps its measured contrast.
+  // An area clipped in the LED's colour around one core (two: a core split by noise), at most
+  // kMaxDiscToCoreArea times their area, is their LED's saturated disc: the blend from the halo
+  // into the white core understates the contrast, and left so it would cut the halo off the
+  // core as a ring of fragments. It becomes full scale less one level, so that the core stays
+  // the blob's saturated part and the disc its halo; each row of the disc is filled from its
+  // first clipped pixel to its last, so that pixels noise left just short of clipping are too.
+  // An area around more cores, or far larger than its cores (LEDs whose halos touch a surface
+  // lit in their colour), keeps its measured contrast.
   const std::vector<PixelRuns::Run>& clip_runs = clip_runs_.runs();
-  for (std::size_t r = 0; r < clip_runs.size(); ++r) {
-    const auto clip = static_cast<std::size_t>(clip_runs_.root(static_cast<int>(r)));
-    if (core_area_in_clip_[clip] == 0 || clip_area_[clip] > kMaxDiscToCoreArea * core_area_in_clip_[clip]) continue;
-    Pixel* row = out.ptr<Pixel>(clip_runs[r].y);
-    std::fill(row + clip_runs[r].begin, row + clip_runs[r].end, static_cast<Pixel>(full_scale));
+  const Pixel disc_level = static_cast<Pixel>(full_scale - 1);
+  const auto is_disc = [&](std::size_t clip) {
+    const int cores = cores_in_clip_[clip];
+    return cores > 0 && cores <= kMaxCoresOfOneLed && clip_area_[clip] <= kMaxDiscToCoreArea * core_area_in_clip_[clip];
+  };
+  span_row_.assign(clip_runs.size(), -1);
+  span_end_.assign(clip_runs.size(), 0);
+  for (int y = 0; y < height; ++y) {
+    const int first = clip_runs_.firstOfRow(y), last = clip_runs_.firstOfRow(y + 1);
+    for (int r = first; r < last; ++r) {  // each disc's last clipped pixel in this row
+      const auto clip = static_cast<std::size_t>(clip_runs_.root(r));
+      if (!is_disc(clip)) continue;
+      span_end_[clip] = span_row_[clip] == y ? std::max(span_end_[clip], clip_runs[static_cast<std::size_t>(r)].end)
+                                             : clip_runs[static_cast<std::size_t>(r)].end;
+      span_row_[clip] = y;
+    }
+    Pixel* row = out.ptr<Pixel>(y);
+    for (int r = first; r < last; ++r) {  // filled from its first, once
+      const auto clip = static_cast<std::size_t>(clip_runs_.root(r));
+      if (!is_disc(clip) || span_end_[clip] < 0) continue;
+      for (int x = clip_runs[static_cast<std::size_t>(r)].begin; x < span_end_[clip]; ++x) row[x] = std::max(row[x], disc_level);
+      span_end_[clip] = -1;
+    }
   }
 }
 

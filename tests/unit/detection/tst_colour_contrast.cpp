@@ -3,8 +3,10 @@
 // contrast than the core's), numbered by their first pixel in raster order; each region's ring
 // the other 8-neighbours of its pixels (counted once per colourless pixel they border); a
 // region of at least 4 pixels is a core (full scale) when its ring mean reaches the core's
-// contrast or the area where C clipped around it is mostly coloured, else it takes its ring's
-// contrast; a clipped area at most ten times its cores' area becomes full scale. The reference below is that definition written plainly with OpenCV; the channel
+// contrast, or at least half its ring does, or the area where C clipped around it is mostly
+// coloured, else it takes its ring's
+// contrast; a clipped area holding one or two cores and at most ten times their area becomes at
+// least full scale less one across each of its rows. The reference below is that definition written plainly with OpenCV; the channel
 // computes it by runs, and must not differ in a single pixel or ring mean.
 #include <QtTest>
 
@@ -51,6 +53,7 @@ Reference referenceContrast(const cv::Mat& bgr, int colour_index, double full_sc
   // Per OpenCV label: first pixel (raster index), area, ring sums, clipped area it lies in.
   std::vector<long long> first(static_cast<std::size_t>(count), -1), sum(static_cast<std::size_t>(count), 0);
   std::vector<int> area(static_cast<std::size_t>(count), 0), ring(static_cast<std::size_t>(count), 0);
+  std::vector<int> ring_coloured(static_cast<std::size_t>(count), 0);
   std::vector<int> clip_of(static_cast<std::size_t>(count), 0);
   std::vector<int> clip_area(static_cast<std::size_t>(clip_count), 0), colourless_in_clip(static_cast<std::size_t>(clip_count), 0);
   for (int y = 0; y < bgr.rows; ++y) {
@@ -71,6 +74,7 @@ Reference referenceContrast(const cv::Mat& bgr, int colour_index, double full_sc
           if (colourless.at<std::uint8_t>(ny, nx) != 0) continue;
           sum[l] += contrast_int.at<int>(ny, nx);
           ++ring[l];
+          ring_coloured[l] += contrast_int.at<int>(ny, nx) >= known_contrast;
         }
       }
     }
@@ -78,7 +82,7 @@ Reference referenceContrast(const cv::Mat& bgr, int colour_index, double full_sc
   std::map<long long, int> by_first;
   for (int label = 1; label < count; ++label) by_first[first[static_cast<std::size_t>(label)]] = label;
   std::vector<double> fill(static_cast<std::size_t>(count), 0.0);
-  std::vector<int> core_area_in_clip(static_cast<std::size_t>(clip_count), 0);
+  std::vector<int> core_area_in_clip(static_cast<std::size_t>(clip_count), 0), cores_in_clip(static_cast<std::size_t>(clip_count), 0);
   for (const auto& [pixel, label] : by_first) {
     const std::size_t l = static_cast<std::size_t>(label);
     const std::size_t c = static_cast<std::size_t>(clip_of[l]);
@@ -87,10 +91,13 @@ Reference referenceContrast(const cv::Mat& bgr, int colour_index, double full_sc
     region.ring_contrast = ring[l] > 0 ? static_cast<double>(sum[l]) / ring[l] : 0.0;
     region.clip_area_px = clip_area[c];
     region.colourless_in_clip_px = colourless_in_clip[c];
-    const bool ringed_by_colour = region.ring_contrast >= min_ring;
+    const bool ringed_by_colour = region.ring_contrast >= min_ring || 2 * ring_coloured[l] >= ring[l];
     const bool mostly_coloured_clip = clip_area[c] - colourless_in_clip[c] >= colourless_in_clip[c];
     region.led_core = ring[l] > 0 && area[l] >= 4 && (ringed_by_colour || mostly_coloured_clip);
-    if (region.led_core) core_area_in_clip[c] += area[l];
+    if (region.led_core) {
+      core_area_in_clip[c] += area[l];
+      ++cores_in_clip[c];
+    }
     fill[l] = region.led_core ? full_scale : std::lround(region.ring_contrast);
     reference.regions.push_back(region);
   }
@@ -101,13 +108,31 @@ Reference referenceContrast(const cv::Mat& bgr, int colour_index, double full_sc
       reference.contrast.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(value);
     }
   };
+  const auto get = [&](int y, int x) -> double {
+    return reference.contrast.depth() == CV_16U ? reference.contrast.at<std::uint16_t>(y, x)
+                                                : reference.contrast.at<std::uint8_t>(y, x);
+  };
   for (int y = 0; y < bgr.rows; ++y) {
     for (int x = 0; x < bgr.cols; ++x) {
       const int label = labels.at<int>(y, x);
       if (label != 0) set(y, x, fill[static_cast<std::size_t>(label)]);
-      // A clipped area at most ten times the cores inside it is their LED's saturated disc.
-      const std::size_t c = static_cast<std::size_t>(clip_labels.at<int>(y, x));
-      if (c != 0 && core_area_in_clip[c] > 0 && clip_area[c] <= 10 * core_area_in_clip[c]) set(y, x, full_scale);
+    }
+  }
+  // A clipped area holding one or two cores and at most ten times their area is their LED's
+  // disc: full scale less one, wherever lower, across each of its rows from its first pixel to
+  // its last.
+  for (int y = 0; y < bgr.rows; ++y) {
+    std::map<int, std::pair<int, int>> span;  // clipped label -> first and last column in the row
+    for (int x = 0; x < bgr.cols; ++x) {
+      const int c = clip_labels.at<int>(y, x);
+      if (c == 0) continue;
+      const std::size_t k = static_cast<std::size_t>(c);
+      if (cores_in_clip[k] == 0 || cores_in_clip[k] > 2 || clip_area[k] > 10 * core_area_in_clip[k]) continue;
+      auto [it, fresh] = span.try_emplace(c, x, x);
+      if (!fresh) it->second.second = x;
+    }
+    for (const auto& [c, columns] : span) {
+      for (int x = columns.first; x <= columns.second; ++x) set(y, x, std::max(get(y, x), full_scale - 1.0));
     }
   }
   return reference;

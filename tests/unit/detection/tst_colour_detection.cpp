@@ -384,8 +384,8 @@ class TestColourDetection final : public QObject {
   // Green LEDs in green water beside a white surface lit through that water: the surface clips
   // in green as an LED's halo does. Clipped pixels that show the LED's colour keep their
   // contrast, so an LED whose halo touches the surface keeps its core and halo and the surface
-  // its own lower contrast; a free LED's clipped disc becomes full scale; a speck of white
-  // noise on the surface is no core.
+  // its own lower contrast; a free LED's clipped disc is filled; a speck of white noise on the
+  // surface is no core.
   void aSurfaceClippedInTheLedsColourStaysApart() {
     const cv::Scalar water(33, 107, 36), surface(126, 255, 171);
     cv::Mat image(90, 120, CV_8UC3, water);
@@ -403,13 +403,17 @@ class TestColourDetection final : public QObject {
     drawLed(free_led);
     drawLed(touching_led);  // its clipped halo overlaps the surface's edge
     image.at<cv::Vec3b>(40, 40) = cv::Vec3b(255, 255, 255);  // a speck on the surface
+    image.at<cv::Vec3b>(free_led.y + 5, free_led.x) = cv::Vec3b(60, 249, 50);  // noise in the clipped halo
     ColourContrast contrast;
     cv::Mat out;
     contrast.compute(image, 1, 255.0, 0.2, out);
     const auto at = [&](int x, int y) { return int(out.at<std::uint8_t>(y, x)); };
+    // The free LED: its white core saturated, its clipped disc (blend, halo, a pixel noise left
+    // short of clipping) one level below, so that the blob is a core in its halo.
     QCOMPARE(at(free_led.x, free_led.y), 255);
-    QCOMPARE(at(free_led.x - 4, free_led.y), 255);  // the blend, inside the LED's clipped disc
-    QCOMPARE(at(free_led.x, free_led.y - 6), 255);  // the clipped halo
+    QCOMPARE(at(free_led.x - 4, free_led.y), 254);
+    QCOMPARE(at(free_led.x, free_led.y - 6), 254);
+    QCOMPARE(at(free_led.x, free_led.y + 5), 254);
     QCOMPARE(at(touching_led.x, touching_led.y), 255);
     QCOMPARE(at(touching_led.x, touching_led.y - 6), 255 - 60);  // its halo, as measured
     QCOMPARE(at(45, 45), 255 - 171);                             // the surface keeps its contrast

@@ -16,9 +16,10 @@
 //   is mostly coloured (near, the blend from the halo into the core rings it with low
 //   contrast). Otherwise (a lit white surface, a white reflection, a speck of noise) it takes
 //   its ring's contrast and disappears.
-// - The area clipped in the LED's channel around cores, when it is at most a few times their
-//   area, is their LED's saturated disc and becomes full scale too: left as measured, the
-//   blend would cut the halo off the core as a ring of fragments.
+// - The area clipped in the LED's channel around one core (or two: a core split by noise), when
+//   it is at most a few times their area, is their LED's saturated disc and becomes full scale
+//   less one level (the core stays the only saturated part, so the blob is a core in its halo):
+//   left as measured, the blend would cut the halo off the core as a ring of fragments.
 
 #include <cstdint>
 #include <vector>
@@ -62,12 +63,13 @@ class ColourContrast final {
   std::vector<int> clip_area_, colourless_in_clip_;  // per clipped area, by its root run
   std::vector<int> clip_root_of_run_;                // per colourless run
   std::vector<int> clip_root_of_region_;             // per colourless region
-  std::vector<int> core_area_in_clip_;               // per clipped area: the LED cores inside it
+  std::vector<int> core_area_in_clip_, cores_in_clip_;  // per clipped area: the LED cores inside it
+  std::vector<int> span_row_, span_end_;                 // per clipped area: its span in the row filled
   // The clipped pixels as runs: a lit white surface clips tens of thousands of pixels in a few
   // hundred runs, which are labelled, ringed and filled as such.
   PixelRuns runs_;
   std::vector<int> region_of_run_;
-  std::vector<long long> ring_sums_, ring_counts_;  // per region
+  std::vector<long long> ring_sums_, ring_counts_, ring_coloured_;  // per region (coloured: at least the core's contrast)
   std::vector<ClippedRegion> regions_;
 };
 
