@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
@@ -80,7 +82,18 @@ LedShapeAssessment assessLedShape(const BlobMeasurement& blob, const CameraModel
   return result;
 }
 
-bool centrallyPeaked(const cv::Mat& channel, const BlobMeasurement& blob, double margin) {
+namespace {
+
+struct PeakSample final {
+  double centre = 0.0;
+  double brightest_around = 0.0;  // of the eight points inside the image (centre when none is)
+};
+
+// The blob's centre and the brightest of eight points around it just outside the blob (half its
+// bounding box's larger side plus 2 px, or `min_reach_px`), each read as a 3 x 3 mean clipped to
+// the image; `off_column`: of the six off the blob's column only.
+std::optional<PeakSample> samplePeak(const cv::Mat& channel, const BlobMeasurement& blob, double min_reach_px,
+                                     bool off_column) {
   const bool sixteen = channel.depth() == CV_16U;
   // A 3 x 3 mean, clipped to the image; empty outside it.
   const auto mean3 = [&](double fx, double fy) -> std::optional<double> {
@@ -97,14 +110,53 @@ bool centrallyPeaked(const cv::Mat& channel, const BlobMeasurement& blob, double
     return sum / count;
   };
   const auto centre = mean3(blob.centroid_px.x, blob.centroid_px.y);
-  if (!centre) return false;
-  const double reach_px = 0.5 * std::max(blob.bounding_box.width, blob.bounding_box.height) + 2.0;
+  if (!centre) return std::nullopt;
+  PeakSample sample{*centre, -std::numeric_limits<double>::infinity()};
+  const double reach_px = std::max(min_reach_px, 0.5 * std::max(blob.bounding_box.width, blob.bounding_box.height) + 2.0);
   for (int k = 0; k < 8; ++k) {
+    if (off_column && (k == 2 || k == 6)) continue;  // straight below and above
     const double angle = k * CV_PI / 4.0;
     const auto around = mean3(blob.centroid_px.x + reach_px * std::cos(angle), blob.centroid_px.y + reach_px * std::sin(angle));
-    if (around && !(*centre > *around + margin)) return false;
+    if (around) sample.brightest_around = std::max(sample.brightest_around, *around);
   }
-  return true;
+  return sample;
+}
+
+}  // namespace
+
+bool centrallyPeaked(const cv::Mat& channel, const BlobMeasurement& blob, double margin) {
+  const auto sample = samplePeak(channel, blob, 0.0, false);
+  return sample && sample->centre > sample->brightest_around + margin;
+}
+
+double centralPeakContrast(const cv::Mat& channel, const BlobMeasurement& blob, double background,
+                           double min_reach_px) {
+  // A CCD drains a saturated core's charge up and down its column: the streak is no surface.
+  const auto sample = samplePeak(channel, blob, min_reach_px, true);
+  if (!sample || !(sample->centre > background)) return -1.0;
+  if (!std::isfinite(sample->brightest_around)) return 1.0;  // nothing around inside the image
+  return std::max(-1.0, (sample->centre - sample->brightest_around) / (sample->centre - background));
+}
+
+double sampledMedian(const cv::Mat& channel) {
+  if (channel.empty() || channel.channels() != 1) return 0.0;
+  const bool sixteen = channel.depth() == CV_16U;
+  const int shift = sixteen ? 6 : 0;
+  std::vector<int> histogram(static_cast<std::size_t>(sixteen ? 1024 : 256), 0);
+  long long count = 0;
+  for (int y = 0; y < channel.rows; y += 4) {
+    for (int x = 0; x < channel.cols; x += 4) {
+      const int value = sixteen ? channel.at<std::uint16_t>(y, x) : channel.at<std::uint8_t>(y, x);
+      ++histogram[static_cast<std::size_t>(value >> shift)];
+      ++count;
+    }
+  }
+  long long below = 0;
+  for (std::size_t level = 0; level < histogram.size(); ++level) {
+    below += histogram[level];
+    if (2 * below >= count) return static_cast<double>(static_cast<int>(level) << shift);
+  }
+  return 0.0;
 }
 
 double glowRadius_px(const cv::Mat& channel, const cv::Point2d& centre, double level, int max_radius_px) {

@@ -36,6 +36,7 @@ struct GradientParameters final {
   double weight{};
   core::ChannelChoice channel = core::ChannelChoice::Luminance;
   double core_min_contrast_fraction{};
+  double min_peak_contrast{};
   core::LedShapeRules shape;
   double peak_margin_fraction{};
   int full_scan_interval_frames{};

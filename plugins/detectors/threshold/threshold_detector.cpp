@@ -30,6 +30,7 @@ const core::ParameterBinder<ThresholdParameters>& thresholdParameterBinder() {
        {"full_area_px", {&P::certainty, &Rules::full_area_px}},
        {"channel", core::ParameterField<P>::choice(&P::channel, core::channelChoices())},
        {"core_min_contrast_fraction", &P::core_min_contrast_fraction},
+       {"min_peak_contrast", &P::min_peak_contrast},
        {"halo_area_ratio", {&P::shape, &Shape::halo_area_ratio}},
        {"surface_min_area_px", {&P::shape, &Shape::surface_min_area_px}},
        {"max_elongation", {&P::shape, &Shape::max_elongation}},
@@ -105,16 +106,23 @@ Result<std::vector<core::Detection>> ThresholdDetector::detect(const core::Detec
   const int max_glow_px = static_cast<int>(std::ceil(std::sqrt(core::scaledArea_px(parameters_.shape.surface_min_area_px, scale))));
   std::vector<core::Detection> detections;
   detections.reserve(measurements_.size());
+  // The water's level, against which a blob's height is judged (the peak contrast rule).
+  const double background =
+      parameters_.min_peak_contrast > -1.0 && !measurements_.empty() ? core::sampledMedian(mono) : 0.0;
   for (core::BlobMeasurement& blob : measurements_) {
     if (!last_scan_full_ && !core::insideAny(input.regions_of_interest, blob.centroid_px)) continue;
     const core::LedShapeAssessment shape = core::assessLedShape(blob, input.camera, scale, parameters_.shape);
     if (!core::isLed(shape.shape)) continue;
     blob.centroid_px = shape.centroid_px;
+    const double halo_radius_px =
+        blob.saturated_fraction > 0.0 ? core::glowRadius_px(mono, blob.centroid_px, 0.5 * threshold, max_glow_px) : 0.0;
+    // A saturated core's surroundings lie beyond its glow.
+    if (parameters_.min_peak_contrast > -1.0 &&
+        core::centralPeakContrast(mono, blob, background, halo_radius_px + 2.0) < parameters_.min_peak_contrast)
+      continue;
     const double certainty = core::thresholdCertainty(blob.mean_intensity, blob.area_px, full_scale, rules);
     detections.push_back(core::detectionFromBlob(blob, full_scale, certainty, kPluginId));
-    if (blob.saturated_fraction > 0.0) {
-      detections.back().halo_radius_px = core::glowRadius_px(mono, blob.centroid_px, 0.5 * threshold, max_glow_px);
-    }
+    detections.back().halo_radius_px = halo_radius_px;
     if (keep_pixels_) last_pixels_.push_back(std::move(blob.pixels));
   }
   return detections;

@@ -30,6 +30,7 @@ struct ThresholdParameters final {
   core::ThresholdCertaintyRules certainty;
   core::ChannelChoice channel = core::ChannelChoice::Luminance;
   double core_min_contrast_fraction{};
+  double min_peak_contrast{};
   core::LedShapeRules shape;
   int full_scan_interval_frames{};
 };

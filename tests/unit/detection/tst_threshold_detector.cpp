@@ -2,6 +2,11 @@
 // centroids, ROI mode, the operator mask, colour and 16-bit input, bad frames.
 #include <QtTest>
 
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
 #include "bad_frames.hpp"
 #include "reference_chain.hpp"
 #include "synthetic_scene.hpp"
@@ -177,6 +182,56 @@ class TestThresholdDetector final : public QObject {
     QVERIFY(detections->front().saturated_fraction > 0.9);
     QCOMPARE(detections->front().certainty, 1.0);  // rule 1: bright and >= 10 px
     QVERIFY(std::abs(detections->front().centroid_px.x - 100.0) < 0.2);
+  }
+
+  // The peak-contrast rule: a light stands out from its surroundings by most of its height above
+  // the water, in dark water or in daylight, and a saturated core still does beside its CCD bloom
+  // streak; a bump on a lit surface (a reflection on it) stands out by a few percent.
+  void peakContrastRefusesBumpsOnLitSurfaces_data() {
+    QTest::addColumn<int>("water");
+    QTest::addColumn<bool>("bump_on_surface");
+    QTest::addColumn<bool>("bloom_column");
+    QTest::addColumn<bool>("kept");
+    QTest::newRow("light over dark water") << 10 << false << false << true;
+    QTest::newRow("light in daylit water") << 120 << false << false << true;
+    QTest::newRow("saturated core and its bloom streak") << 10 << false << true << true;
+    QTest::newRow("bump on a lit surface") << 10 << true << false << false;
+  }
+  void peakContrastRefusesBumpsOnLitSurfaces() {
+    QFETCH(int, water);
+    QFETCH(bool, bump_on_surface);
+    QFETCH(bool, bloom_column);
+    QFETCH(bool, kept);
+    cv::Mat image(480, 640, CV_8UC1, cv::Scalar(water));
+    const cv::Point centre(320, 240);
+    if (bump_on_surface) {
+      cv::rectangle(image, cv::Rect(200, 150, 240, 180), cv::Scalar(230), cv::FILLED);  // refused as a surface
+      cv::circle(image, centre, 3, cv::Scalar(238), cv::FILLED);
+    } else {
+      cv::circle(image, centre, 12, cv::Scalar(std::min(255, water + 90)), cv::FILLED);  // glow
+      cv::GaussianBlur(image, image, cv::Size(0, 0), 2.0);
+      if (bloom_column) {
+        // Just short of full scale, as a contrast channel shows an LED's clipped disc and the
+        // streak drained from it: the threshold blob is the core alone, the streak beside it.
+        cv::circle(image, centre, 7, cv::Scalar(254), cv::FILLED);
+        cv::rectangle(image, cv::Rect(centre.x - 1, centre.y - 40, 3, 81), cv::Scalar(254), cv::FILLED);
+      }
+      cv::circle(image, centre, 4, cv::Scalar(255), cv::FILLED);  // saturated core
+    }
+    const Frame frame = frameOf(image);
+    DetectorInput input;
+    input.frame = &frame;
+    const auto nearCentre = [&](double min_peak_contrast) {
+      ThresholdDetector detector;
+      if (!detector.setParameters(parameters({{"min_peak_contrast", min_peak_contrast}})).isOk()) return -1;
+      auto detections = detector.detect(input);
+      if (!detections.isOk()) return -1;
+      int count = 0;
+      for (const Detection& d : detections.value()) count += std::hypot(d.centroid_px.x - centre.x, d.centroid_px.y - centre.y) < 3.0;
+      return count;
+    };
+    QCOMPARE(nearCentre(-1.0), 1);  // the rule off: every one of them is found
+    QCOMPARE(nearCentre(0.05), kept ? 1 : 0);
   }
 
   void regionsOfInterest() {

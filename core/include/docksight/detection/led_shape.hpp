@@ -56,6 +56,22 @@ double glowRadius_px(const cv::Mat& channel, const cv::Point2d& centre, double l
 // on the edge or the corner of a lit surface has the brighter surface beside it.
 bool centrallyPeaked(const cv::Mat& channel, const BlobMeasurement& blob, double margin);
 
+// How far the blob's centre stands out from the brightest of those points off its column (six:
+// a CCD's bloom streak runs up and down the column from a saturated core), as a share of how far
+// it stands above `background` (the frame's water level, sampledMedian()):
+// (centre - brightest around) / (centre - background), each a 3 x 3 mean. Below 0 when a point
+// around is brighter; -1 when the centre is no brighter than the background or outside the
+// image. A light stands out from its surroundings by most of its height above the water, in
+// dark water or in daylight; a bump on a lit surface (a reflection of the lights, the rim of a
+// lit interior) by a few percent. `min_reach_px`: the points lie at least this far out (a
+// saturated core's glow: its surroundings are beyond it).
+double centralPeakContrast(const cv::Mat& channel, const BlobMeasurement& blob, double background,
+                           double min_reach_px = 0.0);
+
+// The median of an 8- or 16-bit single-channel image over every fourth pixel of every fourth
+// row (16-bit levels binned by 64): the water and the walls fill most of a frame.
+double sampledMedian(const cv::Mat& channel);
+
 bool isLed(LedShape shape);
 
 }  // namespace docksight::core
