@@ -89,7 +89,8 @@ void ColourContrast::labelRegions() {
 }
 
 template <typename Pixel>
-void ColourContrast::fillClippedRegions(cv::Mat& out, int full_scale, double min_ring_contrast) {
+void ColourContrast::fillClippedRegions(cv::Mat& out, int full_scale, double min_ring_contrast,
+                                        int known_contrast) {
   const int width = out.cols, height = out.rows;
   labelRegions();
   measureClipAreas();
@@ -97,7 +98,7 @@ void ColourContrast::fillClippedRegions(cv::Mat& out, int full_scale, double min
   ring_sums_.assign(regions_.size(), 0);
   ring_counts_.assign(regions_.size(), 0);
   ring_coloured_.assign(regions_.size(), 0);
-  const auto coloured_level = static_cast<Pixel>(std::min<double>(std::ceil(min_ring_contrast), full_scale));
+  const auto coloured_level = static_cast<Pixel>(known_contrast);
   // The ring of a region is every unclipped 8-neighbour of its pixels, counted once per clipped
   // pixel it borders. Unclipped pixels keep their contrast, so the order does not matter; the
   // sums are integers, exact as the mean is taken.
@@ -244,10 +245,10 @@ void ColourContrast::compute(const cv::Mat& bgr, int colour_index, double full_s
   const int known_contrast = static_cast<int>(std::ceil(min_ring));
   if (sixteen) {
     contrastPass<std::uint16_t>(bgr, colour_index, clip_level, known_contrast, out);
-    if (!runs_.runs().empty()) fillClippedRegions<std::uint16_t>(out, scale, min_ring);
+    if (!runs_.runs().empty()) fillClippedRegions<std::uint16_t>(out, scale, min_ring, known_contrast);
   } else {
     contrastPass<std::uint8_t>(bgr, colour_index, clip_level, known_contrast, out);
-    if (!runs_.runs().empty()) fillClippedRegions<std::uint8_t>(out, scale, min_ring);
+    if (!runs_.runs().empty()) fillClippedRegions<std::uint8_t>(out, scale, min_ring, known_contrast);
   }
 }
 

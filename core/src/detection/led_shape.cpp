@@ -86,7 +86,7 @@ namespace {
 
 struct PeakSample final {
   double centre = 0.0;
-  double brightest_around = 0.0;  // of the eight points inside the image (centre when none is)
+  double brightest_around = 0.0;  // of the points sampled inside the image (-infinity when none is)
 };
 
 // The blob's centre and the brightest of eight points around it just outside the blob (half its

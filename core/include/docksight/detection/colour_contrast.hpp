@@ -12,15 +12,15 @@
 // - The colourless ones (clipped, less contrast than that) are filled per connected region
 //   from the contrast just outside it, the region's ring. A region of at least a few pixels
 //   is an LED core and becomes full scale when its ring holds the LED's colour (mean ring
-//   contrast at least that fraction) or when the area clipped in the LED's channel around it
-//   is mostly coloured (near, the blend from the halo into the core rings it with low
-//   contrast). Otherwise (a lit white surface, a white reflection, a speck of noise) it takes
-//   its ring's contrast and disappears.
+//   contrast at least that fraction, or at least half the ring's pixels reach it: noise leaves
+//   a pixel or two beside a core just short of clipping) or when the area clipped in the LED's
+//   channel around it is mostly coloured (near, the blend from the halo into the core rings it
+//   with low contrast). Otherwise (a lit white surface, a white reflection, a speck of noise)
+//   it takes its ring's contrast and disappears.
 // - The area clipped in the LED's channel around one core (or two: a core split by noise), when
 //   it is at most a few times their area, is their LED's saturated disc and becomes full scale
 //   less one level (the core stays the only saturated part, so the blob is a core in its halo):
 //   left as measured, the blend would cut the halo off the core as a ring of fragments.
-
 #include <cstdint>
 #include <vector>
 
@@ -54,7 +54,9 @@ class ColourContrast final {
   void measureClipAreas();
   void labelRegions();
   template <typename Pixel>
-  void fillClippedRegions(cv::Mat& out, int full_scale, double min_ring_contrast);
+  // `known_contrast`: min_ring_contrast rounded up, the level a ring pixel must reach to count
+  // as coloured (the one contrastPass was given).
+  void fillClippedRegions(cv::Mat& out, int full_scale, double min_ring_contrast, int known_contrast);
 
   // Reused between frames so that a frame allocates (almost) nothing.
   std::vector<std::uint8_t> clipped_row_;     // per pixel of one row: 1 where the LED channel clipped
