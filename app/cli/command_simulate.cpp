@@ -27,6 +27,7 @@
 #include "docksight/stop_signals.hpp"
 #include "simulate_image_effects.hpp"
 #include "simulate_checkerboard.hpp"
+#include "simulate_cover.hpp"
 #include "simulate_rig.hpp"
 
 namespace docksight::cli {
@@ -100,6 +101,7 @@ int runSimulateCommand(const QStringList& arguments) {
                     "Configuration whose tracker sets the exposure (default: the default configuration).", "file"});
   parser.addOption({"gain-db", "Gain in dB (default 0).", "db", "0"});
   parser.addOption({"depth-m", "Camera depth in metres (default: the scenario's own).", "m"});
+  parser.addOption({"range-m", "static: the range the UUV is held at, 0.5-100 m (default 11).", "m"});
   parser.addOption({"distractors",
                     "Stray lights in view, 0-50: other lamps (a third to three times as intense as an LED) and, every "
                     "other one, a dimmer, broader reflection, each drifting its own way 2-15 m in front of the camera "
@@ -126,6 +128,7 @@ int runSimulateCommand(const QStringList& arguments) {
                     "and copy the rig to DIR/rig.json.",
                     "file"});
   parser.addOption({"world-seed", "Seed of the error budget's true world (default 1; independent of --seed).", "n", "1"});
+  addCoverOption(parser);
   addImageEffectsOptions(parser);
   addCheckerboardOptions(parser);
   parser.process(arguments);
@@ -161,9 +164,9 @@ int runSimulateCommand(const QStringList& arguments) {
     std::fputs("simulate: --world-seed needs --error-budget (without one the world is the models given)\n", stderr);
     return 2;
   }
-  double exposure_us = 0.0, depth_m = 0.0;
+  double exposure_us = 0.0, depth_m = 0.0, range_m = 0.0;
   if (!parseNumber(parser, "exposure-us", exposure_us) || !parseNumber(parser, "gain-db", options.gain_db) ||
-      !parseNumber(parser, "depth-m", depth_m)) {
+      !parseNumber(parser, "depth-m", depth_m) || !parseNumber(parser, "range-m", range_m)) {
     return 2;
   }
   if (parser.isSet("exposure-us")) options.exposure_us = exposure_us;
@@ -199,6 +202,17 @@ int runSimulateCommand(const QStringList& arguments) {
     options.exposure_schedule = std::move(schedule).value();
   }
   if (parser.isSet("depth-m")) options.scenario_options.depth_m = depth_m;
+  if (parser.isSet("range-m")) {
+    if (options.scenario != "static") {
+      std::fputs("simulate: --range-m applies to the static scenario only\n", stderr);
+      return 2;
+    }
+    if (!(range_m >= 0.5 && range_m <= 100.0)) {
+      std::fprintf(stderr, "simulate: --range-m must be from 0.5 to 100 m, not %g\n", range_m);
+      return 2;
+    }
+    options.scenario_options.range_m = range_m;
+  }
   for (const auto& [name, count, most] : {std::tuple{"distractors", &options.scenario_options.stray_light_count, 50},
                                           std::tuple{"fish", &options.scenario_options.distractor_count, 1000}}) {
     *count = parser.value(name).toInt(&ok);
@@ -211,6 +225,21 @@ int runSimulateCommand(const QStringList& arguments) {
   if (parser.isSet("clutter-structures")) options.scenario_options.clutter_structures = true;
   if (!parseFlashing(parser, options.scenario_options)) return 2;
   if (!parseImageEffectsOptions(parser, options.image_effects)) return 2;
+  CoverOptions covers;
+  if (!parseCoverOptions(parser, covers)) return 2;
+  if (!covers.unnamed.empty() && parser.isSet("rig")) {
+    std::fputs("simulate: with --rig each --cover names its camera (CAMERA:FROM-TO)\n", stderr);
+    return 2;
+  }
+  if (!covers.by_camera.empty() && !parser.isSet("rig")) {
+    std::fputs("simulate: --cover CAMERA:FROM-TO names a rig camera; give --rig, or FROM-TO alone\n", stderr);
+    return 2;
+  }
+  if ((!covers.unnamed.empty() || !covers.by_camera.empty()) && options.scenario == kCheckerboardScenario) {
+    std::fputs("simulate: --cover does not apply to the checkerboard scenario\n", stderr);
+    return 2;
+  }
+  options.lens_covered = covers.unnamed;
   if (parser.isSet("rig")) {
     for (const char* excluded : {"camera", "error-budget"}) {
       if (!parser.isSet(excluded)) continue;
@@ -222,7 +251,8 @@ int runSimulateCommand(const QStringList& arguments) {
       return 2;
     }
     return runRigSimulate(options, parser.value("rig").toStdString(), parser.value("uuv").toStdString(),
-                          exposure_mode.toStdString(), parser.value("controller-config").toStdString());
+                          exposure_mode.toStdString(), parser.value("controller-config").toStdString(),
+                          covers.by_camera);
   }
 
   // The models the default configuration names, unless the options name others.

@@ -15,11 +15,17 @@
 namespace docksight::cli {
 
 int runRigSimulate(const core::SimulationRunOptions& options, const std::string& rig_path, const std::string& uuv_option,
-                   const std::string& exposure_mode, const std::string& controller_config) {
+                   const std::string& exposure_mode, const std::string& controller_config,
+                   const std::map<std::string, std::vector<core::CoverInterval>>& covers) {
   auto rig = core::loadCameraRig(rig_path);
   if (!rig) {
     std::fprintf(stderr, "simulate: %s\n", rig.error().c_str());
     return 1;
+  }
+  for (const auto& [name, intervals] : covers) {
+    if (rig->indexOf(name) >= 0) continue;
+    std::fprintf(stderr, "simulate: --cover %s: the rig %s has no camera of that name\n", name.c_str(), rig_path.c_str());
+    return 2;
   }
   std::string uuv_path = uuv_option;
   if (uuv_path.empty()) {
@@ -54,6 +60,7 @@ int runRigSimulate(const core::SimulationRunOptions& options, const std::string&
     run.into_non_empty_directory = false;  // a camera's directory is always new
     run.camera_mount = camera.mount;
     run.noise_seed = options.scenario_options.seed + k * kRigNoiseSeedStride;
+    if (const auto covered = covers.find(camera.name); covered != covers.end()) run.lens_covered = covered->second;
     if (core::Status exposure = chooseExposureSource(run, exposure_mode, controller_config, camera.camera_path, uuv_path);
         !exposure) {
       std::fprintf(stderr, "simulate: camera '%s': %s\n", camera.name.c_str(), exposure.message().c_str());

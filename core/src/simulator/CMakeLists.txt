@@ -11,6 +11,7 @@ target_sources(docksight_core PRIVATE
   fixed_pattern.cpp
   image_effects.cpp
   led_emission.cpp
+  lens_cover.cpp
   manual_pilot.cpp
   occlusion.cpp
   other_sources.cpp

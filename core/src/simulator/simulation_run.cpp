@@ -101,7 +101,9 @@ Result<SimulationRunSummary> runSimulation(const SimulationRunOptions& options, 
     request.pose = seen(options.error_budget
                             ? vibratedPose(sample->pose, *options.error_budget, options.world_seed, index)
                             : sample->pose);
-    request.conditions = sample->conditions;
+    request.conditions = coveredAt(options.lens_covered, static_cast<double>(sample->timestamp_ns) * 1e-9)
+                             ? coveredConditions(sample->conditions)
+                             : sample->conditions;
     request.gain_db = options.gain_db;
     request.seed = options.noise_seed.value_or(options.scenario_options.seed);
     request.frame_index = index;

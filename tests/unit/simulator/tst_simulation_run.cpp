@@ -63,6 +63,70 @@ class TestSimulationRun final : public QObject {
     for (const auto& info : reader.value()->frames()) QCOMPARE(info.exposure_us, 1234.0);
   }
 
+  // A covered lens: the frames of [0.2 s, 0.4 s) hold no light (no pixel near an LED's level,
+  // no LED visible in their truth) at the exposure the others have; the frames around them
+  // show the UUV as ever.
+  void aCoveredLensSeesNothing() {
+    QTemporaryDir dir;
+    SimulationRunOptions options;
+    options.scenario = "static";
+    options.out_directory = dir.filePath("covered").toStdString();
+    options.scenario_options.frames = 6;
+    options.exposure_us = 3000.0;
+    options.lens_covered = {{0.2, 0.4}};
+    auto summary = runSimulation(options, simtest::shippedCamera(), simtest::shippedUuv());
+    QVERIFY2(summary.isOk(), summary.error().c_str());
+    auto reader = SequenceReader::open(options.out_directory);
+    QVERIFY(reader.isOk());
+    for (std::size_t i = 0; i < 6; ++i) {
+      auto frame = reader.value()->read(i);
+      QVERIFY2(frame.isOk(), frame.error().c_str());
+      const bool covered = i == 2 || i == 3;
+      double brightest = 0.0;
+      cv::minMaxLoc(frame.value()->image, nullptr, &brightest);
+      int visible = 0;
+      for (const auto& led : frame.value()->truth->leds) visible += led.visible ? 1 : 0;
+      QCOMPARE(visible, covered ? 0 : 5);
+      if (covered) QVERIFY2(brightest < 40.0, qPrintable(QString::number(brightest)));
+      else QVERIFY2(brightest > 200.0, qPrintable(QString::number(brightest)));
+    }
+  }
+
+  void coverIntervalsAreParsedAndChecked_data() {
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<double>("from_s");
+    QTest::addColumn<double>("to_s");
+    QTest::addColumn<QString>("problem");
+    QTest::newRow("whole seconds") << "2-3" << 2.0 << 3.0 << "";
+    QTest::newRow("fractions") << "0.25-1.5" << 0.25 << 1.5 << "";
+    QTest::newRow("backwards") << "3-2" << 0.0 << 0.0 << "must end after it starts";
+    QTest::newRow("empty") << "2-2" << 0.0 << 0.0 << "must end after it starts";
+    QTest::newRow("negative") << "-1-2" << 0.0 << 0.0 << "before 0 s";
+    QTest::newRow("no dash") << "2" << 0.0 << 0.0 << "FROM-TO";
+    QTest::newRow("words") << "two-three" << 0.0 << 0.0 << "FROM-TO";
+    QTest::newRow("trailing text") << "2-3s" << 0.0 << 0.0 << "FROM-TO";
+    QTest::newRow("too long") << "0-2e6" << 0.0 << 0.0 << "1e6 s";
+  }
+
+  void coverIntervalsAreParsedAndChecked() {
+    QFETCH(QString, text);
+    QFETCH(double, from_s);
+    QFETCH(double, to_s);
+    QFETCH(QString, problem);
+    const auto parsed = parseCoverInterval(text.toStdString());
+    if (!problem.isEmpty()) {
+      QVERIFY(!parsed);
+      QVERIFY2(QString::fromStdString(parsed.error()).contains(problem), parsed.error().c_str());
+      return;
+    }
+    QVERIFY2(parsed, parsed.isOk() ? "" : parsed.error().c_str());
+    QCOMPARE(parsed->from_s, from_s);
+    QCOMPARE(parsed->to_s, to_s);
+    QVERIFY(coveredAt({parsed.value()}, from_s));
+    QVERIFY(!coveredAt({parsed.value()}, to_s));
+    QVERIFY(!coveredAt({parsed.value()}, from_s - 1e-9));
+  }
+
   // Motion blur follows the scenario: the moving docking UUV's frames change, the still static
   // one's do not; the truth is the same either way. Out-of-range effects are refused by name.
   void imageEffectsReachTheFrames() {

@@ -12,6 +12,7 @@
 #include "docksight/pose.hpp"
 #include "docksight/simulator/exposure_schedule.hpp"
 #include "docksight/simulator/error_budget.hpp"
+#include "docksight/simulator/lens_cover.hpp"
 #include "docksight/simulator/scenario.hpp"
 #include "docksight/simulator/simulator.hpp"
 #include "docksight/status.hpp"
@@ -62,6 +63,9 @@ struct SimulationRunOptions final {
   // The pixel noise stream (RenderRequest::seed); unset: scenario_options.seed. The cameras of
   // a rig share the scenario's seed (the same motion) and differ in their noise.
   std::optional<std::uint64_t> noise_seed;
+  // Moments the lens is covered (lens_cover.hpp): those frames are rendered dark, with no LED
+  // visible in their truth; the scenario's motion and the exposure control go on as ever.
+  std::vector<CoverInterval> lens_covered;
 };
 
 // The files a run with an error budget writes beside the sequence.
