@@ -12,6 +12,8 @@ add_executable(docksight-cli
   cli/simulate_image_effects.hpp
   cli/simulate_checkerboard.cpp
   cli/simulate_checkerboard.hpp
+  cli/process_rig.cpp
+  cli/simulate_cover.cpp
   cli/simulate_rig.cpp
   cli/simulate_rig.hpp
   cli/command_calibrate_checkerboard.cpp

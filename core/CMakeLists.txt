@@ -51,6 +51,7 @@ add_library(docksight_core SHARED
   src/pipeline/pipeline_runner.cpp
   src/pipeline/pipeline_settings.cpp
   src/pipeline/pixel_noise_scale.cpp
+  src/pipeline/rig_fusion.cpp
   src/pipeline/solver_stage.cpp
   include/docksight/pipeline/pipeline_runner.hpp
 )

@@ -17,6 +17,7 @@
 #include "docksight/stop_signals.hpp"
 #include "output_paths.hpp"
 #include "pipeline_setup.hpp"
+#include "process_rig.hpp"
 
 namespace docksight::cli {
 
@@ -91,6 +92,7 @@ int runProcessCommand(const QStringList& arguments) {
       "Run the pipeline and write one results row per frame.\n"
       "  docksight-cli process --input DIR --out results.csv [--config FILE] [--single-frame]\n"
       "  docksight-cli process --source simulator --scenario NAME [--seed N] --out results.csv --truth-out truth.csv\n"
+      "  docksight-cli process --rig DIR --out results.csv [--truth-out truth.csv] [--per-camera-out DIR2]\n"
       "The outputs appear when the run ends (or stops on SIGINT/SIGTERM); a failed run leaves existing files as\n"
       "they were.");
   parser.addHelpOption();
@@ -98,10 +100,24 @@ int runProcessCommand(const QStringList& arguments) {
   parser.addOption({"out", "Results CSV to write.", "file"});
   parser.addOption({"truth-out", "Write the ground truth of every processed frame (truth.csv format).", "file"});
   parser.addOption({"summary", "Print a summary line once per second of frame time."});
+  addRigProcessOptions(parser);
   parser.process(arguments);
 
   if (!parser.isSet("out")) {
     std::fprintf(stderr, "process: --out results.csv is required\n");
+    return 2;
+  }
+  if (parser.isSet("rig")) {
+    const auto rig_limit = frameLimit(parser);
+    if (!rig_limit) {
+      std::fprintf(stderr, "process: %s\n", rig_limit.error().c_str());
+      return 2;
+    }
+    return runRigProcess(parser, rig_limit.value());
+  }
+  for (const char* rig_only : {"rig-solver", "per-camera-out"}) {
+    if (!parser.isSet(rig_only)) continue;
+    std::fprintf(stderr, "process: --%s applies with --rig only\n", rig_only);
     return 2;
   }
   if (!parser.isSet("input") && !parser.isSet("source") && !parser.isSet("config") && !parser.isSet("scenario")) {

@@ -1,13 +1,21 @@
-// docksight-cli simulate --rig as a user scripts it: one sequence per camera of the shipped rig
-// rendered at the same instants, each in its own camera's frame and processable alone, the rig
-// copied beside them; the multi-camera solver on the rendered LED centres of both cameras
-// recovers the common-frame truth; refusals with their exit codes (2 options, 1 data).
+// docksight-cli simulate --rig and process --rig as a user scripts them: one sequence per camera
+// of the shipped rig rendered at the same instants, each in its own camera's frame and
+// processable alone, the rig copied beside them; the multi-camera solver on the rendered LED
+// centres of both cameras recovers the common-frame truth; the rig processed as one, with a
+// camera covered for a second (the other keeps the pose valid) and a range error smaller than
+// either camera's alone; refusals with their exit codes (2 options, 1 data).
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QtTest>
 
 #include "cli_run.hpp"
+#include "docksight/io/csv.hpp"
 #include "docksight/io/model_files.hpp"
 #include "docksight/io/rig_file.hpp"
 #include "docksight/io/sequence.hpp"
@@ -22,6 +30,31 @@ namespace {
 
 const QString kRig = QString(DOCKSIGHT_RESOURCE_DIR) + "/models/rig-2cam-1m.json";
 constexpr int kFrames = 4;
+
+// The standard deviation of the range error of a results CSV's valid poses against a truth
+// CSV, over the frames `use` accepts; NaN with fewer than 3.
+double rangeErrorSd(const core::CsvTable& results, const core::CsvTable& truth, const std::function<bool(int)>& use) {
+  std::map<int, double> true_range_m;
+  const int tf = truth.columnIndex("frame"), tx = truth.columnIndex("x_m"), ty = truth.columnIndex("y_m"),
+            tz = truth.columnIndex("z_m");
+  for (const auto& row : truth.rows) {
+    const double x = std::stod(row[tx]), y = std::stod(row[ty]), z = std::stod(row[tz]);
+    true_range_m[std::stoi(row[tf])] = std::sqrt(x * x + y * y + z * z);
+  }
+  const int rf = results.columnIndex("frame"), rv = results.columnIndex("pose_valid"), rr = results.columnIndex("range_m");
+  std::vector<double> errors;
+  for (const auto& row : results.rows) {
+    const int frame = std::stoi(row[rf]);
+    if (row[rv] != "1" || !use(frame) || !true_range_m.count(frame)) continue;
+    errors.push_back(std::stod(row[rr]) - true_range_m[frame]);
+  }
+  if (errors.size() < 3) return std::nan("");
+  double mean = 0.0;
+  for (double e : errors) mean += e / static_cast<double>(errors.size());
+  double squares = 0.0;
+  for (double e : errors) squares += (e - mean) * (e - mean);
+  return std::sqrt(squares / static_cast<double>(errors.size() - 1));
+}
 
 }  // namespace
 
@@ -97,6 +130,99 @@ class TestCliRig final : public QObject {
     QFile file(results);
     QVERIFY(file.open(QIODevice::ReadOnly));
     QCOMPARE(file.readAll().count('\n'), kFrames + 1);
+  }
+
+  // At 13 m, port covered from 2 s to 3 s (frames 20-29 at 10 fps).
+  void processesTheRigAsOne() {
+    const QString rig_run = work_.filePath("covered-run");
+    Run run = runCli({"simulate", "--rig", kRig, "--scenario", "static", "--range-m", "13", "--frames", "40", "--seed",
+                      "5", "--cover", "port:2-3", "--out", rig_run});
+    QVERIFY2(run.exit_code == 0, run.err.constData());
+    const QString fused = work_.filePath("fused.csv"), truth = work_.filePath("fused-truth.csv");
+    const QString per_camera = work_.filePath("per-camera");
+    run = runCli({"process", "--rig", rig_run, "--out", fused, "--truth-out", truth, "--per-camera-out", per_camera});
+    QVERIFY2(run.exit_code == 0, run.err.constData());
+    QVERIFY2(run.err.contains("camera 'port': Tracking -> Lost"), run.err.constData());
+    const auto fused_rows = core::readCsv(fused.toStdString());
+    const auto truth_rows = core::readCsv(truth.toStdString());
+    const auto port_rows = core::readCsv((per_camera + "/port.csv").toStdString());
+    const auto starboard_rows = core::readCsv((per_camera + "/starboard.csv").toStdString());
+    const auto port_truth = core::readCsv((rig_run + "/port/truth.csv").toStdString());
+    const auto starboard_truth = core::readCsv((rig_run + "/starboard/truth.csv").toStdString());
+    for (const auto* table : {&fused_rows, &truth_rows, &port_rows, &starboard_rows, &port_truth, &starboard_truth})
+      QVERIFY2(*table, table->isOk() ? "" : table->error().c_str());
+    QCOMPARE(fused_rows->rows.size(), std::size_t{40});
+    QCOMPARE(truth_rows->rows.size(), std::size_t{40});
+    // The common-frame truth: 13 m ahead on the docking axis.
+    QVERIFY(std::abs(std::stod(truth_rows->rows[0][truth_rows->columnIndex("x_m")]) - 13.0) < 1e-3);
+    // While port is covered it sees nothing and has no pose; the rig's pose stays valid.
+    const int valid = fused_rows->columnIndex("pose_valid"), detections = port_rows->columnIndex("n_detections");
+    int first_fused = -1;
+    for (int f = 0; f < 40; ++f)
+      if (first_fused < 0 && fused_rows->rows[f][valid] == "1") first_fused = f;
+    QVERIFY2(first_fused >= 0 && first_fused < 20, qPrintable(QString::number(first_fused)));
+    for (int f = 20; f < 30; ++f) {
+      QCOMPARE(QString::fromStdString(port_rows->rows[f][detections]), QString("0"));
+      QCOMPARE(QString::fromStdString(port_rows->rows[f][valid]), QString("0"));
+    }
+    for (int f = first_fused; f < 40; ++f)
+      QVERIFY2(fused_rows->rows[f][valid] == "1", qPrintable(QString("frame %1").arg(f)));
+    // Where both cameras have a pose of their own, the 1 m baseline measures range better than
+    // either view.
+    std::set<int> both_see;
+    for (int f = 0; f < 40; ++f)
+      if (port_rows->rows[f][valid] == "1" && starboard_rows->rows[f][valid] == "1") both_see.insert(f);
+    QVERIFY2(both_see.size() >= 15, qPrintable(QString::number(both_see.size())));
+    const auto seen_by_both = [&both_see](int frame) { return both_see.count(frame) > 0; };
+    const double both_sd = rangeErrorSd(fused_rows.value(), truth_rows.value(), seen_by_both);
+    const double port_sd = rangeErrorSd(port_rows.value(), port_truth.value(), seen_by_both);
+    const double starboard_sd = rangeErrorSd(starboard_rows.value(), starboard_truth.value(), seen_by_both);
+    qInfo("range error sd at 13 m: both %.4f m, port %.4f m, starboard %.4f m", both_sd, port_sd, starboard_sd);
+    QVERIFY(std::isfinite(both_sd) && std::isfinite(port_sd) && std::isfinite(starboard_sd));
+    QVERIFY(both_sd < port_sd && both_sd < starboard_sd);
+  }
+
+  void rigRefusals_data() {
+    QTest::addColumn<QStringList>("arguments");
+    QTest::addColumn<int>("exit_code");
+    QTest::addColumn<QString>("message");
+    const QString dir = "@out", results = "@work/r.csv";
+    QTest::newRow("rig and input") << QStringList{"process", "--rig", dir, "--input", dir + "/port", "--out", results} << 2
+                                   << "--rig excludes --input";
+    QTest::newRow("single-camera rig solver") << QStringList{"process", "--rig", dir, "--rig-solver", "watt-lsq", "--out", results}
+                                              << 2 << "multi-camera solver";
+    QTest::newRow("per-camera out without rig")
+        << QStringList{"process", "--input", dir + "/port", "--per-camera-out", "@work/pc", "--out", results} << 2
+        << "--per-camera-out applies with --rig only";
+    QTest::newRow("no rig.json") << QStringList{"process", "--rig", dir + "/port", "--out", results} << 1 << "no rig.json";
+    QTest::newRow("output inside a sequence") << QStringList{"process", "--rig", dir, "--out", dir + "/port/frames.csv"} << 2
+                                              << "--out";
+    QTest::newRow("cover malformed") << QStringList{"simulate", "--scenario", "static", "--cover", "3-2", "--out", "@work/c1"}
+                                     << 2 << "must end after it starts";
+    QTest::newRow("cover names a camera without rig")
+        << QStringList{"simulate", "--scenario", "static", "--cover", "port:1-2", "--out", "@work/c2"} << 2 << "give --rig";
+    QTest::newRow("rig cover without a camera")
+        << QStringList{"simulate", "--rig", kRig, "--scenario", "static", "--cover", "1-2", "--out", "@work/c3"} << 2
+        << "names its camera";
+    QTest::newRow("rig cover of an unknown camera")
+        << QStringList{"simulate", "--rig", kRig, "--scenario", "static", "--cover", "bow:1-2", "--out", "@work/c4"} << 2
+        << "no camera of that name";
+    QTest::newRow("range on a moving scenario")
+        << QStringList{"simulate", "--scenario", "docking", "--range-m", "5", "--out", "@work/c5"} << 2 << "static scenario only";
+  }
+
+  void rigRefusals() {
+    QFETCH(QStringList, arguments);
+    QFETCH(int, exit_code);
+    QFETCH(QString, message);
+    for (QString& argument : arguments) {
+      argument.replace("@out", out_);
+      argument.replace("@work", work_.path());
+    }
+    const Run run = runCli(arguments);
+    QCOMPARE(run.exit_code, exit_code);
+    QVERIFY2(run.err.contains(message.toUtf8()), run.err.constData());
+    QVERIFY(!QFile::exists(work_.filePath("r.csv")));
   }
 
   void refusals() {

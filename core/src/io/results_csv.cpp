@@ -126,8 +126,12 @@ Status ResultsCsvWriter::write(const FrameResult& result) {
       number(latency_us, 1)};
   for (auto& field : identificationFields(result.identities)) row.push_back(std::move(field));
   std::vector<std::string> led_pixels(2 * led_count_, "nan");
+  std::vector<bool> led_written(led_count_, false);
   for (const auto& identity : result.identities) {
     if (identity.led_index >= led_count_ || identity.detection_index >= result.detections.size()) continue;
+    // A rig's fused frame may name an LED once per camera that saw it: the first one is written.
+    if (led_written[identity.led_index]) continue;
+    led_written[identity.led_index] = true;
     const Detection& detection = result.detections[identity.detection_index];
     led_pixels[2 * identity.led_index] = number(detection.centroid_px.x, 3);
     led_pixels[2 * identity.led_index + 1] = number(detection.centroid_px.y, 3);

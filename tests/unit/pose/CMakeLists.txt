@@ -14,3 +14,6 @@ docksight_add_qtest(tst_pose_error_statistics SOURCES tst_pose_error_statistics.
 docksight_add_qtest(tst_pose_consistency SOURCES tst_pose_consistency.cpp pose_test_support.hpp LABELS pose)
 docksight_add_qtest(tst_model_uncertainty SOURCES tst_model_uncertainty.cpp pose_test_support.hpp LABELS pose)
 docksight_add_qtest(tst_multi_camera_solver SOURCES tst_multi_camera_solver.cpp pose_test_support.hpp LABELS pose)
+# The rig fusion test solves with the multi-camera plugin and filters with kalman, from the build tree.
+docksight_add_qtest(tst_rig_fusion SOURCES tst_rig_fusion.cpp pose_test_support.hpp LABELS pose)
+add_dependencies(tst_rig_fusion docksight_solver_multi_camera docksight_solver_watt_lsq docksight_filter_kalman)
