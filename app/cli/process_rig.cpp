@@ -10,6 +10,7 @@
 #include "docksight/io/results_csv.hpp"
 #include "docksight/io/rig_file.hpp"
 #include "docksight/io/sequence.hpp"
+#include "docksight/parameter_owners.hpp"
 #include "docksight/pipeline/rig_fusion.hpp"
 #include "docksight/plugin_registry.hpp"
 #include "docksight/stop_signals.hpp"
@@ -169,8 +170,15 @@ int runRigProcess(const QCommandLineParser& parser, long long frame_limit) {
     std::fprintf(stderr, "process: %s\n", filter.error().c_str());
     return 2;
   }
-  auto fusion =
-      core::RigFusion::create(rig.value(), uuv, std::move(solver).value(), solver_id, std::move(filter).value());
+  // The rig's checks read the pipeline owner's parameters, as one camera's do.
+  auto pipeline_settings = core::pipelineParameterBinder().apply(
+      cameras.front().pipeline->valuesOf(std::string(core::kPipelineOwner)), core::pipelineParameterBinder().defaults());
+  if (!pipeline_settings) {
+    std::fprintf(stderr, "process: %s\n", pipeline_settings.error().c_str());
+    return 2;
+  }
+  auto fusion = core::RigFusion::create(rig.value(), uuv, std::move(solver).value(), solver_id,
+                                        std::move(filter).value(), core::rigFusionSettingsFrom(pipeline_settings.value()));
   if (!fusion) {
     std::fprintf(stderr, "process: %s\n", fusion.error().c_str());
     return 2;

@@ -39,6 +39,12 @@ const ParameterBinder<PipelineSettings>& pipelineParameterBinder() {
       Declare::integer("noise_scale_min_dof", &PipelineSettings::noise_scale_min_dof, 20, 1, 100000, "",
                        "the residual degrees of freedom (2n - 6 per pose of n LEDs) pooled before the learned "
                        "pixel noise replaces the guess"),
+      Declare::real("rig_max_misfit_increase_px", &PipelineSettings::rig_max_misfit_increase_px, 1.0, 0.0, 100.0,
+                    "px",
+                    "a rig (process --rig): a camera whose own pose fits four or more of its LEDs, and whose RMS "
+                    "misfit under the rig's joint pose is larger than that by more than this, disagrees with the "
+                    "other cameras (a wrong identity in one of them): the rig's pose is then the one camera's "
+                    "nearest the rig's last pose, or none (0: no check)"),
   });
   return binder;
 }

@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <iomanip>
+#include <limits>
+#include <sstream>
 
+#include "docksight/pose/pose_observations.hpp"
+#include "docksight/pose/reprojection.hpp"
 #include "solver_stage.hpp"
 
 namespace docksight::core {
@@ -34,30 +39,105 @@ double noiseFactorOf(const std::vector<FrameResult>& results) {
   return sightings > 0.0 ? weighted / sightings : 1.0;
 }
 
+std::size_t sightingsOf(const MultiCameraSolverInput& input) {
+  std::size_t n = 0;
+  for (const CameraSightings& camera : input.cameras) n += camera.correspondences.size();
+  return n;
+}
+
+// A camera's own pose it can vouch for: valid, from four or more LEDs, not a guess.
+bool ownPoseVouches(const FrameResult& result) {
+  const auto& own = result.measurement;
+  return own && own->valid && !own->homing_only && !own->ambiguous && own->n_leds >= 4;
+}
+
+std::string fixed(double value, int decimals) {
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(decimals) << value;
+  return text.str();
+}
+
+void invalidate(FrameResult& fused, const std::string& why) {
+  fused.measurement->valid = false;
+  fused.measurement->message = why;
+  fused.events.push_back("rig: " + why);
+}
+
 }  // namespace
 
+RigFusionSettings rigFusionSettingsFrom(const PipelineSettings& settings) {
+  RigFusionSettings rig;
+  rig.three_led_max_jump_fraction = settings.three_led_max_jump_fraction;
+  rig.three_led_max_speed_m_s = settings.three_led_max_speed_m_s;
+  rig.max_misfit_increase_px = settings.rig_max_misfit_increase_px;
+  return rig;
+}
+
 RigFusion::RigFusion(CameraRig rig, UuvModel uuv, std::unique_ptr<PoseSolver> solver, std::string solver_id,
-                     std::unique_ptr<PoseFilter> filter)
+                     std::unique_ptr<PoseFilter> filter, RigFusionSettings settings)
     : rig_(std::move(rig)),
       uuv_(std::move(uuv)),
       solver_(std::move(solver)),
       solver_id_(std::move(solver_id)),
-      filter_(std::move(filter)) {}
+      filter_(std::move(filter)),
+      settings_(settings) {}
 
 void RigFusion::reset() {
   prior_.reset();
+  last_pose_.reset();
+  anchor_.reset();
   was_tracking_ = false;
   if (filter_) filter_->reset();
 }
 
 Result<std::unique_ptr<RigFusion>> RigFusion::create(CameraRig rig, UuvModel uuv, std::unique_ptr<PoseSolver> solver,
-                                                     std::string solver_id, std::unique_ptr<PoseFilter> filter) {
+                                                     std::string solver_id, std::unique_ptr<PoseFilter> filter,
+                                                     RigFusionSettings settings) {
   if (rig.cameras.empty()) return Status::error("the rig has no camera");
   if (!solver) return Status::error("no pose solver for the rig");
   if (!solver->solvesMultiCamera())
     return Status::error("solver '" + solver_id + "' takes one camera; a rig needs a multi-camera solver (multi-camera)");
-  return std::unique_ptr<RigFusion>(
-      new RigFusion(std::move(rig), std::move(uuv), std::move(solver), std::move(solver_id), std::move(filter)));
+  return std::unique_ptr<RigFusion>(new RigFusion(std::move(rig), std::move(uuv), std::move(solver),
+                                                  std::move(solver_id), std::move(filter), settings));
+}
+
+double RigFusion::allowedJump_m(const Pose& reference, double age_s) const {
+  return settings_.three_led_max_jump_fraction * reference.range_m() +
+         settings_.three_led_max_speed_m_s * std::max(0.0, age_s);
+}
+
+std::optional<PoseSolution> RigFusion::solve(const MultiCameraSolverInput& input, FrameResult& fused) {
+  const auto started = std::chrono::steady_clock::now();
+  auto solved = solver_->solveMultiCamera(input);
+  fused.timings.push_back(
+      {"rig.solve", std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count()});
+  if (!solved) {
+    fused.events.push_back("rig solver " + solver_id_ + ": " + solved.error());
+    return std::nullopt;
+  }
+  return std::move(solved).value();
+}
+
+std::optional<std::size_t> RigFusion::disagreeingCamera(const MultiCameraSolverInput& input,
+                                                        const std::vector<FrameResult>& results,
+                                                        const Pose& joint) const {
+  if (!(settings_.max_misfit_increase_px > 0.0)) return std::nullopt;
+  std::optional<std::size_t> worst;
+  double worst_increase_px = settings_.max_misfit_increase_px;
+  for (std::size_t c = 0; c < input.cameras.size(); ++c) {
+    const CameraSightings& camera = input.cameras[c];
+    if (camera.correspondences.size() < 4 || !ownPoseVouches(results[c])) continue;
+    auto observations = preparePoseObservations({camera.camera, &uuv_, camera.correspondences, std::nullopt});
+    if (!observations) continue;
+    const auto joint_rms_px = reprojectionRms_px(*camera.camera, observations.value(), poseInCamera(camera.mount, joint));
+    const double increase_px = joint_rms_px ? *joint_rms_px - results[c].measurement->reprojection_rms_px
+                                            : std::numeric_limits<double>::infinity();
+    if (increase_px > worst_increase_px) {
+      worst_increase_px = increase_px;
+      worst = c;
+    }
+  }
+  return worst;
 }
 
 Result<FrameResult> RigFusion::fuse(const std::vector<FrameResult>& results) {
@@ -69,10 +149,12 @@ Result<FrameResult> RigFusion::fuse(const std::vector<FrameResult>& results) {
     const FrameResult& other = results[c];
     if (other.sequence != first.sequence || std::llabs(other.timestamp_ns - first.timestamp_ns) > kRigSameInstant_ns)
       return Status::error("camera '" + rig_.cameras[c].name + "': frame " + std::to_string(other.sequence) + " at " +
-                           std::to_string(static_cast<double>(other.timestamp_ns) * 1e-9) + " s is not the instant of camera '" +
-                           rig_.cameras[0].name + "' (frame " + std::to_string(first.sequence) + " at " +
+                           std::to_string(static_cast<double>(other.timestamp_ns) * 1e-9) +
+                           " s is not the instant of camera '" + rig_.cameras[0].name + "' (frame " +
+                           std::to_string(first.sequence) + " at " +
                            std::to_string(static_cast<double>(first.timestamp_ns) * 1e-9) + " s)");
   }
+  const double time_s = static_cast<double>(first.timestamp_ns) * 1e-9;
 
   FrameResult fused;
   fused.frame = first.frame;
@@ -90,12 +172,11 @@ Result<FrameResult> RigFusion::fuse(const std::vector<FrameResult>& results) {
   MultiCameraSolverInput input;
   input.uuv = &uuv_;
   input.prior = prior_;
-  bool any_ambiguous_identity = false;
+  std::vector<std::vector<LedIdentity>> identities_by_camera(results.size());
   int state_progress = -1;
   for (std::size_t c = 0; c < results.size(); ++c) {
     const FrameResult& result = results[c];
     const RigCamera& camera = rig_.cameras[c];
-    const std::string prefix = camera.name + ".";
     if (progressOf(result.state) > state_progress) {
       state_progress = progressOf(result.state);
       fused.state = result.state;
@@ -106,22 +187,123 @@ Result<FrameResult> RigFusion::fuse(const std::vector<FrameResult>& results) {
       if (track.detection_index >= 0) track.detection_index += static_cast<int>(offset);
       fused.tracks.push_back(std::move(track));
     }
-    for (LedIdentity identity : result.identities) {
-      any_ambiguous_identity = any_ambiguous_identity || identity.ambiguous;
-      identity.detection_index += offset;
-      fused.identities.push_back(std::move(identity));
-    }
     for (const std::string& event : result.events) fused.events.push_back("camera '" + camera.name + "': " + event);
     if (!result.frame_problem.empty())
       fused.events.push_back("camera '" + camera.name + "': frame not used: " + result.frame_problem);
-    for (const StageTiming& timing : result.timings) fused.timings.push_back({prefix + timing.stage, timing.duration_us});
+    for (const StageTiming& timing : result.timings) fused.timings.push_back({camera.name + "." + timing.stage, timing.duration_us});
     CameraSightings sightings{camera.name, &camera.camera, camera.mount, {}};
-    if (!result.identities.empty()) sightings.correspondences = correspondencesFor(result.detections, result.identities);
+    // Three or more LEDs that the camera's own solver refused are not the rig's to use: its
+    // check saw a wrong root or identity the rig's solve could fit just as well.
+    const bool refused = result.identities.size() >= 3 && result.measurement && !result.measurement->valid;
+    if (refused) {
+      fused.events.push_back("rig: camera '" + camera.name + "''s " + std::to_string(result.identities.size()) +
+                             " LEDs are not used: its own pose refused them (" + result.measurement->message + ")");
+    } else if (!result.identities.empty()) {
+      sightings.correspondences = correspondencesFor(result.detections, result.identities);
+      for (LedIdentity identity : result.identities) {
+        identity.detection_index += offset;
+        identities_by_camera[c].push_back(std::move(identity));
+      }
+    }
     input.cameras.push_back(std::move(sightings));
   }
 
   prior_.reset();
-  if (!fused.identities.empty()) solve(input, noiseFactorOf(results), any_ambiguous_identity, fused);
+  std::optional<PoseSolution> solution;
+  if (sightingsOf(input) > 0) solution = solve(input, fused);
+  // Why the cameras seem to see different UUVs: at least one identified wrongly (four coplanar
+  // fins also fit their mirror image), so that one camera's LEDs fit the joint pose much worse
+  // than its own, or no joint pose fits them all.
+  std::string disagreement;
+  std::size_t cameras_seeing = 0;
+  for (const CameraSightings& camera : input.cameras) cameras_seeing += camera.correspondences.empty() ? 0 : 1;
+  if (solution && solution->valid && !solution->homing_only) {
+    if (const auto camera = disagreeingCamera(input, results, solution->pose))
+      disagreement = "camera '" + rig_.cameras[*camera].name + "''s LEDs fit the joint pose much worse than its own pose";
+  } else if (cameras_seeing >= 2 && std::any_of(results.begin(), results.end(), ownPoseVouches)) {
+    disagreement = solution ? solution->message : std::string("no joint pose");
+  }
+  if (!disagreement.empty()) {
+    // The camera whose own pose rests on the most LEDs is believed, alone, when it is the only
+    // one with that many and near the rig's last pose; otherwise nothing tells them apart.
+    const std::string joint_note = disagreement;
+    std::optional<std::size_t> best;
+    std::size_t best_leds = 0;
+    bool tied = false;
+    for (std::size_t c = 0; c < results.size(); ++c) {
+      const std::size_t leds = input.cameras[c].correspondences.size();
+      if (leds < 4 || !ownPoseVouches(results[c]) || leds < best_leds) continue;
+      tied = leds == best_leds;
+      best = c;
+      best_leds = leds;
+    }
+    std::string refusal;
+    if (!best || tied) {
+      refusal = "no camera's own pose rests on more LEDs than the others'";
+    } else if (last_pose_) {
+      const Pose own = poseInCommon(rig_.cameras[*best].mount, results[*best].measurement->pose);
+      const double distance_m = (own.position_m - last_pose_->position_m).norm();
+      const double allowed_m = allowedJump_m(*last_pose_, time_s - last_pose_time_s_);
+      if (distance_m > allowed_m)
+        refusal = "camera '" + rig_.cameras[*best].name + "''s own pose is " + fixed(distance_m, 2) +
+                  " m from the rig's last (at most " + fixed(allowed_m, 2) + " m)";
+    }
+    if (!refusal.empty()) {
+      if (!solution) {
+        solution = PoseSolution{};
+        solution->solver_id = solver_id_;
+      }
+      solution->valid = false;
+      solution->message = "the cameras disagree (" + joint_note + ") and " + refusal;
+      fused.events.push_back("rig: " + solution->message);
+    } else {
+      MultiCameraSolverInput alone = input;
+      for (std::size_t c = 0; c < alone.cameras.size(); ++c)
+        if (c != *best) alone.cameras[c].correspondences.clear();
+      alone.prior = poseInCommon(rig_.cameras[*best].mount, results[*best].measurement->pose);
+      for (std::size_t c = 0; c < identities_by_camera.size(); ++c)
+        if (c != *best) identities_by_camera[c].clear();
+      fused.events.push_back("rig: the cameras disagree (" + joint_note + "); camera '" + rig_.cameras[*best].name +
+                             "' alone, whose own pose rests on the most LEDs (" + std::to_string(best_leds) + ")");
+      solution = solve(alone, fused);
+    }
+  }
+  for (auto& identities : identities_by_camera)
+    fused.identities.insert(fused.identities.end(), identities.begin(), identities.end());
+
+  if (solution) {
+    fused.measurement = std::move(solution);
+    PoseSolution& pose = *fused.measurement;
+    const bool ambiguous_identity = std::any_of(fused.identities.begin(), fused.identities.end(),
+                                                [](const LedIdentity& identity) { return identity.ambiguous; });
+    // As for one camera (SolverStage): identities the identifier could not tell from a symmetric
+    // assignment give a pose its twin fits as well.
+    if (pose.valid && !pose.ambiguous && ambiguous_identity) {
+      pose.ambiguous = true;
+      if (pose.message.empty()) pose.message = "ambiguous identification: a symmetric assignment of the LEDs fits as well";
+    }
+    const std::size_t used = fused.identities.size();
+    if (pose.valid && !pose.homing_only && used == 3 && anchor_) {
+      const double age_s = time_s - anchor_time_s_;
+      const double jump_m = (pose.pose.position_m - anchor_->position_m).norm();
+      const double allowed_m = allowedJump_m(*anchor_, age_s);
+      if (jump_m > allowed_m)
+        invalidate(fused, "three-sighting pose " + fixed(jump_m, 2) + " m from the rig's last pose of four or more (" +
+                              fixed(age_s, 2) + " s before; at most " + fixed(allowed_m, 2) +
+                              " m): a wrong root or identity, not used");
+    }
+    if (pose.valid) pose.pixel_noise_factor = noiseFactorOf(results);
+    if (pose.valid && !pose.homing_only) {
+      last_pose_ = pose.pose;
+      last_pose_time_s_ = time_s;
+      if (!pose.ambiguous) prior_ = pose.pose;
+      if (!pose.ambiguous && used >= 4) {
+        anchor_ = pose.pose;
+        anchor_time_s_ = time_s;
+      }
+    }
+  }
+
   const bool tracking = fused.state == TrackerState::Tracking && !fused.single_frame;
   if (filter_ && was_tracking_ && !tracking) filter_->reset();  // leaving Tracking: the history is stale
   was_tracking_ = tracking;
@@ -132,30 +314,6 @@ Result<FrameResult> RigFusion::fuse(const std::vector<FrameResult>& results) {
         {"rig.filter", std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count()});
   }
   return fused;
-}
-
-void RigFusion::solve(const MultiCameraSolverInput& input, double pixel_noise_factor, bool any_ambiguous_identity,
-                      FrameResult& fused) {
-  const auto started = std::chrono::steady_clock::now();
-  auto solved = solver_->solveMultiCamera(input);
-  const double solve_us =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count();
-  fused.timings.push_back({"rig.solve", solve_us});
-  if (!solved) {
-    fused.events.push_back("rig solver " + solver_id_ + ": " + solved.error());
-    return;
-  }
-  PoseSolution solution = std::move(solved).value();
-  // As for one camera (SolverStage): identities the identifier could not tell from a symmetric
-  // assignment give a pose its twin fits as well.
-  if (solution.valid && !solution.ambiguous && any_ambiguous_identity) {
-    solution.ambiguous = true;
-    if (solution.message.empty())
-      solution.message = "ambiguous identification: a symmetric assignment of the LEDs fits as well";
-  }
-  if (solution.valid && !solution.homing_only && !solution.ambiguous) prior_ = solution.pose;
-  if (solution.valid) solution.pixel_noise_factor = pixel_noise_factor;
-  fused.measurement = std::move(solution);
 }
 
 std::optional<GroundTruth> rigTruth(const CameraRig& rig, const std::vector<const GroundTruth*>& truths) {

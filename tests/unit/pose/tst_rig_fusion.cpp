@@ -35,6 +35,18 @@ core::FrameResult cameraResult(const core::CameraModel& camera, const core::UuvM
   return result;
 }
 
+// The camera's own pose, as its pipeline would give it: the pose its detections were projected
+// from, fitting them exactly.
+core::FrameResult withOwnPose(core::FrameResult result, const core::Pose& in_camera) {
+  core::PoseSolution own;
+  own.valid = true;
+  own.pose = in_camera;
+  own.n_leds = static_cast<int>(result.identities.size());
+  own.reprojection_rms_px = 0.0;
+  result.measurement = own;
+  return result;
+}
+
 }  // namespace
 
 class TestRigFusion final : public QObject {
@@ -51,6 +63,10 @@ class TestRigFusion final : public QObject {
   void refusesASingleCameraSolver();
   void truthInTheCommonFrame();
   void filtersTheRigsPoseWhileTracking();
+  void aCameraWhoseOwnPoseRefusedItsLedsAddsNone();
+  void disagreeingCamerasLeaveThePoseToTheBestSupported_data();
+  void disagreeingCamerasLeaveThePoseToTheBestSupported();
+  void threeSightingsFarFromTheLastPoseAreRefused();
 
  private:
   std::unique_ptr<core::RigFusion> fusion();
@@ -287,6 +303,86 @@ void TestRigFusion::filtersTheRigsPoseWhileTracking() {
   QVERIFY(fused && fused->estimate && fused->estimate->valid);
   QVERIFY2(test::positionError(fused->estimate->pose, truth) < 1e-6,
            qPrintable(QString::number(test::positionError(fused->estimate->pose, truth))));
+}
+
+void TestRigFusion::aCameraWhoseOwnPoseRefusedItsLedsAddsNone() {
+  auto fuse = fusion();
+  QVERIFY(fuse);
+  const core::Pose truth = makePose(9.0, 1.0, 0.0, 0.0, 0.0, 180.0);
+  const core::Pose elsewhere = makePose(6.0, -4.0, 1.0, 0.0, 0.0, 170.0);
+  // Port's three LEDs are really somewhere else, and its own check said so.
+  core::FrameResult port = cameraResult(camera_, uuv_, core::poseInCamera(rig_.cameras[0].mount, elsewhere), {0, 1, 2});
+  port.measurement = core::PoseSolution{};
+  port.measurement->message = "three-LED pose 3.1 m from the last pose of four or more LEDs";
+  const core::FrameResult starboard =
+      withOwnPose(cameraResult(camera_, uuv_, core::poseInCamera(rig_.cameras[1].mount, truth), {0, 1, 2, 3, 4}),
+                  core::poseInCamera(rig_.cameras[1].mount, truth));
+  const auto fused = fuse->fuse({port, starboard});
+  QVERIFY(fused && fused->measurement && fused->measurement->valid);
+  QCOMPARE(fused->identities.size(), std::size_t{5});
+  QCOMPARE(fused->detections.size(), std::size_t{8});  // every camera's detections stay in the frame
+  QVERIFY(test::positionError(fused->measurement->pose, truth) < 1e-9);
+  QVERIFY(std::any_of(fused->events.begin(), fused->events.end(), [](const std::string& e) {
+    return e.find("camera 'port''s 3 LEDs are not used: its own pose refused them") != std::string::npos;
+  }));
+}
+
+void TestRigFusion::disagreeingCamerasLeaveThePoseToTheBestSupported_data() {
+  QTest::addColumn<int>("port_leds");
+  QTest::addColumn<bool>("valid");
+  // Starboard identified four fins as another UUV (a mirror attitude): its own pose fits them.
+  QTest::newRow("five against four") << 5 << true;
+  QTest::newRow("four against four") << 4 << false;
+}
+
+void TestRigFusion::disagreeingCamerasLeaveThePoseToTheBestSupported() {
+  QFETCH(int, port_leds);
+  QFETCH(bool, valid);
+  auto fuse = fusion();
+  QVERIFY(fuse);
+  const core::Pose truth = makePose(9.0, 1.0, 0.0, 2.0, 1.0, 180.0);
+  const core::Pose mirrored = makePose(9.0, 1.0, 0.0, 2.0, 9.0, 172.0);
+  const std::vector<std::size_t> port_set = port_leds == 5 ? std::vector<std::size_t>{0, 1, 2, 3, 4}
+                                                           : std::vector<std::size_t>{1, 2, 3, 4};
+  const core::Pose port_view = core::poseInCamera(rig_.cameras[0].mount, truth);
+  const core::Pose starboard_view = core::poseInCamera(rig_.cameras[1].mount, mirrored);
+  const auto fused =
+      fuse->fuse({withOwnPose(cameraResult(camera_, uuv_, port_view, port_set), port_view),
+                  withOwnPose(cameraResult(camera_, uuv_, starboard_view, {1, 2, 3, 4}), starboard_view)});
+  QVERIFY(fused && fused->measurement);
+  const auto disagreed = std::any_of(fused->events.begin(), fused->events.end(),
+                                     [](const std::string& e) { return e.find("the cameras disagree") != std::string::npos; });
+  QVERIFY2(disagreed, fused->measurement->message.c_str());
+  QCOMPARE(fused->measurement->valid, valid);
+  if (!valid) {
+    QVERIFY2(QString::fromStdString(fused->measurement->message).contains("no camera's own pose rests on more LEDs"),
+             fused->measurement->message.c_str());
+    return;
+  }
+  // Port alone: its sightings only, and the true pose.
+  QCOMPARE(fused->identities.size(), std::size_t{5});
+  QVERIFY2(test::positionError(fused->measurement->pose, truth) < 1e-9,
+           qPrintable(QString::number(test::positionError(fused->measurement->pose, truth))));
+  QVERIFY(test::angleError(fused->measurement->pose, truth) < 1e-9);
+}
+
+void TestRigFusion::threeSightingsFarFromTheLastPoseAreRefused() {
+  auto fuse = fusion();
+  QVERIFY(fuse);
+  const core::Pose before = makePose(9.0, 0.0, 0.0, 0.0, 0.0, 180.0);
+  const auto anchored = fuse->fuse(
+      {cameraResult(camera_, uuv_, core::poseInCamera(rig_.cameras[0].mount, before), {0, 1, 2, 3, 4}, 1, 100'000'000),
+       cameraResult(camera_, uuv_, core::poseInCamera(rig_.cameras[1].mount, before), {0, 1, 2, 3, 4}, 1, 100'000'000)});
+  QVERIFY(anchored && anchored->measurement && anchored->measurement->valid);
+  // A tenth of a second later, three sightings 3 m nearer: at most 0.1 x 9 m + 2 m/s x 0.1 s.
+  const core::Pose jumped = makePose(6.0, 0.0, 0.0, 0.0, 0.0, 180.0);
+  const auto fused = fuse->fuse(
+      {cameraResult(camera_, uuv_, core::poseInCamera(rig_.cameras[0].mount, jumped), {1, 3}, 2, 200'000'000),
+       cameraResult(camera_, uuv_, core::poseInCamera(rig_.cameras[1].mount, jumped), {0}, 2, 200'000'000)});
+  QVERIFY(fused && fused->measurement);
+  QVERIFY(!fused->measurement->valid);
+  QVERIFY2(QString::fromStdString(fused->measurement->message).contains("three-sighting pose"),
+           fused->measurement->message.c_str());
 }
 
 QTEST_GUILESS_MAIN(TestRigFusion)

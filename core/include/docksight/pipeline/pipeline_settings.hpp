@@ -30,6 +30,9 @@ struct PipelineSettings final {
   // (0: off, the factor stays 1) and the degrees of freedom needed before it is used.
   std::size_t noise_scale_window_frames{};
   std::size_t noise_scale_min_dof{};
+  // A rig (process --rig, rig_fusion.hpp): how much worse a camera's own LEDs may fit the rig's
+  // joint pose than they fit the camera's own pose before the cameras are taken to disagree.
+  double rig_max_misfit_increase_px{};
 };
 
 const ParameterBinder<PipelineSettings>& pipelineParameterBinder();
