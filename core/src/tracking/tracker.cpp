@@ -142,6 +142,9 @@ void Tracker::reset() {
   init_hold_since_s_.reset();
   init_layout_wait_since_s_.reset();
   init_hold_note_.clear();
+  init_shed_lights_.clear();
+  init_shortened_for_px_.clear();
+  init_shed_check_pending_ = false;
   pending_command_us_.reset();
   command_time_s_ = 0.0;
   last_command_us_.reset();
@@ -239,6 +242,9 @@ void Tracker::transition(Step& step, TrackerState next, const std::string& reaso
       init_started_ = false;
       init_hold_since_s_.reset();
       init_layout_wait_since_s_.reset();
+      init_shed_lights_.clear();
+      init_shortened_for_px_.clear();
+      init_shed_check_pending_ = false;
       schedule_value_.reset();
       break;
     case TrackerState::Acquiring:
@@ -296,20 +302,24 @@ void Tracker::handleInitializing(Step& step) {
     return;
   }
 
-  const auto candidates = static_cast<std::size_t>(std::count_if(
-      step.detections.begin(), step.detections.end(),
-      [&](const Detection& d) {
-        // A saturated blob is a candidate whatever its certainty: the exposure is too long for
-        // it (a glow of merged LEDs far away has a low certainty but still needs shortening).
-        const double saturated_px = d.saturated_fraction * d.area_px;
-        return usable(d) && (d.certainty >= settings_.init_min_certainty ||
-                             (settings_.init_saturated_px > 0.0 && saturated_px >= settings_.init_saturated_px));
-      }));
+  std::vector<cv::Point2d> candidate_px;
+  for (const Detection& d : step.detections) {
+    // A saturated blob is a candidate whatever its certainty: the exposure is too long for it
+    // (a glow of merged LEDs far away has a low certainty but still needs shortening).
+    const double saturated_px = d.saturated_fraction * d.area_px;
+    if (usable(d) && (d.certainty >= settings_.init_min_certainty ||
+                      (settings_.init_saturated_px > 0.0 && saturated_px >= settings_.init_saturated_px)))
+      candidate_px.push_back(d.centroid_px);
+  }
+  const std::size_t returning = setAsideReturningLights(step, candidate_px);
+  const std::size_t candidates = candidate_px.size();
   const std::optional<double> shorter =
       step.can_command ? limitedCommand(applied * settings_.init_exposure_step, applied, step.limits) : std::nullopt;
   if (candidates > 0 && shorter && waitForLayout(step)) return;
   if (candidates > 0 && shorter) {
     command(step, *shorter);
+    init_shortened_for_px_ = candidate_px;
+    init_shed_check_pending_ = step.input.exposure_control;
     init_layout_wait_since_s_.reset();
     if (step.input.exposure_control) {
       init_hold_since_s_.reset();
@@ -329,11 +339,51 @@ void Tracker::handleInitializing(Step& step) {
       init_hold_note_ = plural(candidates, "candidate") + " remain at the shortest exposure";
     }
   }
+  if (candidates == 0 && returning > 0 && init_hold_note_.find("brightening") == std::string::npos)
+    init_hold_note_ += " but " + plural(returning, "brightening light") + " a shortening shed and not chased";
   const double held_s = step.now_s - *init_hold_since_s_;
   if (held_s >= settings_.init_hold_s) {
     transition(step, TrackerState::Acquiring,
                init_hold_note_ + " for " + fixed(held_s, 1) + " s at " + appliedExposureText(step.input));
   }
+}
+
+std::size_t Tracker::setAsideReturningLights(const Step& step, std::vector<cv::Point2d>& candidate_px) {
+  // The candidates the last shortening was for and that its first settled frame no longer
+  // shows were shed by it: ambient glow and lamps stay shed at shorter exposures.
+  if (init_shed_check_pending_) {
+    for (const cv::Point2d& p : init_shortened_for_px_) {
+      const bool still_seen = std::any_of(candidate_px.begin(), candidate_px.end(), [&](const cv::Point2d& q) {
+        return distance(p, q) <= settings_.acquire_drift_px;
+      });
+      if (!still_seen) init_shed_lights_.push_back({p, step.now_s, false});
+    }
+    init_shed_check_pending_ = false;
+  }
+  // One that is back where a shortening shed it, after init_return_min_absence_s away,
+  // brightens: an approaching UUV's LED. Shortening for it again would chase it for ever and
+  // lose its dimmer neighbours; it does not count while it stays. One back sooner flickered at
+  // the threshold: it was never shed, and counts. "Where" allows the drift of a UUV holding
+  // station (the persistence rule's).
+  std::size_t returning = 0;
+  std::erase_if(candidate_px, [&](const cv::Point2d& q) {
+    for (auto light = init_shed_lights_.begin(); light != init_shed_lights_.end(); ++light) {
+      const double away_s = std::max(0.0, step.now_s - light->last_seen_s);
+      if (distance(light->position_px, q) > settings_.acquire_drift_px + settings_.acquire_drift_speed_px_s * away_s)
+        continue;
+      if (!light->returned && !(settings_.init_return_min_absence_s > 0.0 && away_s >= settings_.init_return_min_absence_s)) {
+        init_shed_lights_.erase(light);
+        return false;
+      }
+      light->returned = true;
+      light->position_px = q;  // followed as it drifts
+      light->last_seen_s = step.now_s;
+      ++returning;
+      return true;
+    }
+    return false;
+  });
+  return returning;
 }
 
 bool Tracker::waitForLayout(const Step& step) {

@@ -31,6 +31,10 @@ const ParameterBinder<TrackerSettings>& trackerParameterBinder() {
                     "how long Initializing holds the exposure with no candidate before Acquiring"),
       Declare::real("init_timeout_s", &TrackerSettings::init_timeout_s, 8.0, 0.0, 3600.0, "s",
                     "Initializing goes to Acquiring after this long even if candidates remain (0: never)"),
+      Declare::real("init_return_min_absence_s", &TrackerSettings::init_return_min_absence_s, 1.0, 0.0, 600.0, "s",
+                    "Initializing: a candidate back where a shortening shed a light, after at least this long away, "
+                    "is a brightening light (an approaching UUV's LED), not ambient light: it is not shortened for "
+                    "again (0: every candidate is)"),
       // Acquiring
       Declare::real("acquiring_min_certainty", &TrackerSettings::acquiring_min_certainty, 0.1, 0.0, 1.0, "",
                     "minimum certainty in Acquiring and Lost (maximum sensitivity); also keeps existing tracks"),

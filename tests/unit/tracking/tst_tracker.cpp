@@ -151,6 +151,47 @@ class TestTracker final : public QObject {
     QVERIFY(transition_s - entered_hold_s < s.init_hold_s + 2.0 * driver.frame_interval_s);
   }
 
+  // An approaching UUV's LED brightens: shed by a shortening, it comes back at the same place.
+  // Shortening again for it would chase it (and dim its neighbours away) until the timeout; it
+  // is not chased once it has stayed away init_return_min_absence_s. One back sooner (a light
+  // at the threshold) still counts, and 0 switches the rule off.
+  void initializingDoesNotChaseABrighteningLight_data() {
+    QTest::addColumn<double>("min_absence_s");
+    QTest::newRow("rule on") << 1.0;
+    QTest::newRow("rule off") << 0.0;
+  }
+  void initializingDoesNotChaseABrighteningLight() {
+    QFETCH(double, min_absence_s);
+    TrackerDriver driver;
+    QVERIFY(driver.tracker.setParameters(parameters({{"init_return_min_absence_s", min_absence_s}})).isOk());
+    const double start_us = driver.tracker.settings().init_start_exposure_us;
+    double acquiring_s = -1.0, acquiring_exposure_us = 0.0;
+    for (int i = 0; i < 200 && acquiring_s < 0.0; ++i) {
+      // Certainty in proportion to the exposure, growing by its start value each second.
+      const double certainty = std::min(1.0, 0.3 * driver.exposure_us / start_us * (1.0 + driver.time_s));
+      const double t = driver.time_s;
+      const double exposure_us = driver.exposure_us;
+      if (driver.step({syntheticLed({348.0, 260.0}, certainty, 30.0)}).state == TrackerState::Acquiring) {
+        acquiring_s = t;
+        acquiring_exposure_us = exposure_us;
+      }
+    }
+    QVERIFY2(acquiring_s >= 0.0, "never left Initializing");
+    const std::size_t shortenings = driver.commands_us.size() - 1;  // after the start exposure
+    if (min_absence_s > 0.0) {
+      // Shed at 0.5 x start, back after 0.5 s (too soon: shortened again); shed at 0.25 x start,
+      // back after 1.6 s: not chased, and the hold runs out.
+      QCOMPARE(shortenings, std::size_t{2});
+      QCOMPARE(acquiring_exposure_us, 0.25 * start_us);
+      QVERIFY2(driver.sawEvent("1 brightening light a shortening shed and not chased"), qPrintable(QString::fromStdString(driver.events.back())));
+      QVERIFY(acquiring_s < driver.tracker.settings().init_timeout_s);
+    } else {
+      QVERIFY2(shortenings >= 3, qPrintable(QString::number(shortenings)));
+      QVERIFY(acquiring_exposure_us < 0.25 * start_us);
+      QVERIFY(!driver.sawEvent("brightening light"));
+    }
+  }
+
   void initializingHoldRestartsOnCandidate() {
     TrackerDriver driver;
     const TrackerSettings s = driver.tracker.settings();

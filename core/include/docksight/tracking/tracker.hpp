@@ -139,6 +139,9 @@ class Tracker final {
   // exposure (they stay put, not yet model_fit_persistence_s old): shortening now would dim the
   // fin LEDs away before the fit could try them. Once per exposure, for that long at most.
   bool waitForLayout(const Step& step);
+  // Initializing: removes from `candidate_px` the candidates back where a shortening shed a
+  // light (brightening: an approaching UUV's LED, not ambient light) and returns how many.
+  std::size_t setAsideReturningLights(const Step& step, std::vector<cv::Point2d>& candidate_px);
   void confirmTracks(Step& step);
   // The persistence rule's "stays put": within acquire_drift_px + acquire_drift_speed_px_s x its
   // age of the spot it appeared at.
@@ -190,6 +193,16 @@ class Tracker final {
   double init_started_s_ = 0.0;
   std::string init_hold_note_;               // why the hold runs, for the event
   std::optional<double> init_layout_wait_since_s_;  // Initializing waiting for a layout to persist
+  // Lights a shortening shed (gone on its first settled frame): where and when last seen, and
+  // whether one came back after long enough away to be a brightening light.
+  struct ShedLight final {
+    cv::Point2d position_px;
+    double last_seen_s = 0.0;
+    bool returned = false;
+  };
+  std::vector<ShedLight> init_shed_lights_;
+  std::vector<cv::Point2d> init_shortened_for_px_;  // the candidates the last shortening was for
+  bool init_shed_check_pending_ = false;            // its first settled frame is still to come
 
   std::optional<double> pending_command_us_;  // sent, not yet seen applied
   double command_time_s_ = 0.0;

@@ -23,6 +23,9 @@ struct TrackerSettings final {
   double init_saturated_px{};
   double init_hold_s{};
   double init_timeout_s{};
+  // A candidate back where a shortening shed a light, after at least this long away, is a
+  // brightening light (an approaching UUV's LED) and is not chased (0: every one is).
+  double init_return_min_absence_s{};
   // Acquiring: held exposure, high sensitivity, persistence in the same spot.
   double acquiring_min_certainty{};
   double persistence_s{};
