@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include <Eigen/Core>
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
@@ -180,6 +181,36 @@ class TestCliRig final : public QObject {
     qInfo("range error sd at 13 m: both %.4f m, port %.4f m, starboard %.4f m", both_sd, port_sd, starboard_sd);
     QVERIFY(std::isfinite(both_sd) && std::isfinite(port_sd) && std::isfinite(starboard_sd));
     QVERIFY(both_sd < port_sd && both_sd < starboard_sd);
+  }
+
+  // Both cameras covered for a second (2-3 s): no camera sees the UUV, yet the kalman filter
+  // coasts the rig's pose through and takes the poses back without a jump.
+  void aDropoutOfEveryCameraIsCoasted() {
+    const QString rig_run = work_.filePath("dropout-run");
+    Run run = runCli({"simulate", "--rig", kRig, "--scenario", "static", "--range-m", "9", "--frames", "50", "--seed",
+                      "6", "--cover", "port:2-3", "--cover", "starboard:2-3", "--out", rig_run});
+    QVERIFY2(run.exit_code == 0, run.err.constData());
+    const QString fused = work_.filePath("dropout.csv"), truth = work_.filePath("dropout-truth.csv");
+    run = runCli({"process", "--rig", rig_run, "--filter", "kalman", "--out", fused, "--truth-out", truth});
+    QVERIFY2(run.exit_code == 0, run.err.constData());
+    const auto rows = core::readCsv(fused.toStdString());
+    const auto truth_rows = core::readCsv(truth.toStdString());
+    QVERIFY(rows && truth_rows);
+    const int valid = rows->columnIndex("pose_valid"), filtered = rows->columnIndex("filt_valid"),
+              fx = rows->columnIndex("filt_x_m"), fy = rows->columnIndex("filt_y_m"), fz = rows->columnIndex("filt_z_m"),
+              state = rows->columnIndex("state"), tx = truth_rows->columnIndex("x_m");
+    const auto position = [&](int f) {
+      const auto& row = rows->rows[static_cast<std::size_t>(f)];
+      return Eigen::Vector3d(std::stod(row[fx]), std::stod(row[fy]), std::stod(row[fz]));
+    };
+    for (int f = 20; f < 30; ++f) QCOMPARE(QString::fromStdString(rows->rows[f][valid]), QString("0"));
+    QVERIFY2(rows->rows[25][state] == "Lost", rows->rows[25][state].c_str());  // every camera gave up
+    for (int f = 15; f < 50; ++f) {
+      QVERIFY2(rows->rows[f][filtered] == "1", qPrintable(QString("frame %1 has no filtered pose").arg(f)));
+      // Coasted or measured, never a jump: the UUV holds station at 9 m.
+      QVERIFY2(std::abs(position(f).x() - std::stod(truth_rows->rows[f][tx])) < 0.05, qPrintable(QString("frame %1").arg(f)));
+      if (f > 15) QVERIFY2((position(f) - position(f - 1)).norm() < 0.02, qPrintable(QString("frame %1 jumps").arg(f)));
+    }
   }
 
   void rigRefusals_data() {

@@ -522,12 +522,15 @@ void Pipeline::track(const Frame* frame, double frame_time_s, double applied_exp
   if (exposure_mode_ == ExposureMode::Auto && tracked.exposure_command_us)
     pending_.exposure_us = tracked.exposure_command_us;
   if (tracked.state != TrackerState::Tracking && last_state_ == TrackerState::Tracking) {
-    // Leaving Tracking: the next pose is a cold start and the history is stale.
+    // Leaving Tracking: the next pose is a cold start and the identities' history is stale.
     last_pose_.reset();
     search_pose_.reset();
     identification_->reset();
-    filtering_->reset();
   }
+  // The filter coasts through Lost (its own max_coast_s ends the estimate), so that a dropout
+  // shorter than that is bridged and re-joined through its gate; back in Initializing the UUV
+  // is to be found again and its history is stale.
+  if (tracked.state == TrackerState::Initializing && last_state_ != TrackerState::Initializing) filtering_->reset();
   last_state_ = tracked.state;
 }
 

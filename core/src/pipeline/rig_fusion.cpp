@@ -86,7 +86,7 @@ void RigFusion::reset() {
   prior_.reset();
   last_pose_.reset();
   anchor_.reset();
-  was_tracking_ = false;
+  filtering_ = false;
   if (filter_) filter_->reset();
 }
 
@@ -304,10 +304,12 @@ Result<FrameResult> RigFusion::fuse(const std::vector<FrameResult>& results) {
     }
   }
 
-  const bool tracking = fused.state == TrackerState::Tracking && !fused.single_frame;
-  if (filter_ && was_tracking_ && !tracking) filter_->reset();  // leaving Tracking: the history is stale
-  was_tracking_ = tracking;
-  if (filter_ && tracking) {
+  // As for one camera: the filter runs from the first Tracking frame on, coasts through Lost
+  // and forgets when every camera is back to Initializing.
+  const bool searching = fused.state == TrackerState::Initializing || fused.single_frame;
+  if (searching && filtering_) filter_->reset();
+  filtering_ = filter_ && !searching && (filtering_ || fused.state == TrackerState::Tracking);
+  if (filtering_) {
     const auto started = std::chrono::steady_clock::now();
     fused.estimate = filter_->update(fused.timestamp_ns, fused.measurement);
     fused.timings.push_back(

@@ -442,7 +442,8 @@ class TestPipeline final : public QObject {
     QVERIFY(missing.state == rig.pipeline->trackerState());
   }
 
-  // Leaving Tracking: the next pose is a cold start; identifier and filter forget.
+  // Leaving Tracking: the next pose is a cold start and the identifier forgets; the filter
+  // coasts through Lost and forgets only when the tracker is back in Initializing.
   void leavingTrackingResetsTheHistory() {
     Rig rig(configurationWithoutModelFit());
     QVERIFY(rig.runToTracking());
@@ -452,13 +453,20 @@ class TestPipeline final : public QObject {
     for (int i = 0; i < 30 && !lost; ++i) lost = rig.step().state == TrackerState::Lost;
     QVERIFY(lost);
     QCOMPARE(rig.calls.identifier_resets, 1);
-    QCOMPARE(rig.calls.filter_resets, 1);
+    QCOMPARE(rig.calls.filter_resets, 0);
     rig.visible = true;
     const int solves = rig.calls.solve_calls;
     const int with_prior = rig.calls.solve_with_prior;
     for (int i = 0; i < 60 && rig.calls.solve_calls == solves; ++i) rig.step();
     QVERIFY(rig.calls.solve_calls > solves);
     QCOMPARE(rig.calls.solve_with_prior, with_prior);  // the first solve back is cold
+    QCOMPARE(rig.calls.filter_resets, 0);
+    // Lost for good: Initializing, and the filter forgets.
+    rig.visible = false;
+    bool initializing = false;
+    for (int i = 0; i < 300 && !initializing; ++i) initializing = rig.step().state == TrackerState::Initializing;
+    QVERIFY(initializing);
+    QCOMPARE(rig.calls.filter_resets, 1);
   }
 
   // Without an identifier nothing is identified and no pose is solved.

@@ -62,7 +62,7 @@ class TestRigFusion final : public QObject {
   void refusesAnotherInstant();
   void refusesASingleCameraSolver();
   void truthInTheCommonFrame();
-  void filtersTheRigsPoseWhileTracking();
+  void filtersTheRigsPoseFromTracking();
   void aCameraWhoseOwnPoseRefusedItsLedsAddsNone();
   void disagreeingCamerasLeaveThePoseToTheBestSupported_data();
   void disagreeingCamerasLeaveThePoseToTheBestSupported();
@@ -257,7 +257,7 @@ void TestRigFusion::truthInTheCommonFrame() {
   QVERIFY(!core::rigTruth(rig_, {nullptr, nullptr}));
 }
 
-void TestRigFusion::filtersTheRigsPoseWhileTracking() {
+void TestRigFusion::filtersTheRigsPoseFromTracking() {
   auto solver = registry_->createSolver("multi-camera");
   auto filter = registry_->createFilter("kalman");
   QVERIFY(solver && filter);
@@ -292,13 +292,26 @@ void TestRigFusion::filtersTheRigsPoseWhileTracking() {
                qPrintable(QString::number(test::positionError(fused->estimate->pose, truth))));
     }
   }
-  // Every camera lost: no estimate, and the filter starts again from the next tracked pose.
+  // Every camera lost and seeing nothing: the filter coasts on the motion it learned.
   {
-    const auto [instant, truth] = instantAt(12, 9.64, core::TrackerState::Lost);
+    auto [instant, truth] = instantAt(12, 9.64, core::TrackerState::Lost);
+    for (auto& result : instant) {
+      result.identities.clear();
+      result.measurement.reset();
+    }
+    const auto fused = fuse->fuse(instant);
+    QVERIFY(fused && !fused->measurement && fused->estimate && fused->estimate->valid);
+    QVERIFY2(test::positionError(fused->estimate->pose, truth) < 1e-2,
+             qPrintable(QString::number(test::positionError(fused->estimate->pose, truth))));
+  }
+  // Every camera back in Initializing: no estimate, and the filter starts again from the next
+  // tracked pose.
+  {
+    const auto [instant, truth] = instantAt(13, 9.61, core::TrackerState::Initializing);
     const auto fused = fuse->fuse(instant);
     QVERIFY(fused && !fused->estimate);
   }
-  const auto [instant, truth] = instantAt(13, 5.0, core::TrackerState::Tracking);
+  const auto [instant, truth] = instantAt(14, 5.0, core::TrackerState::Tracking);
   const auto fused = fuse->fuse(instant);
   QVERIFY(fused && fused->estimate && fused->estimate->valid);
   QVERIFY2(test::positionError(fused->estimate->pose, truth) < 1e-6,

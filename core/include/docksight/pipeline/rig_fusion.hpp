@@ -68,9 +68,9 @@ class RigFusion final {
   //    many and it is near the rig's last valid pose (the three-sighting allowance); otherwise
   //    the pose is invalid;
   //  - a pose from three sightings far from the last one of four or more is invalid.
-  // With a filter, its estimate on every frame the fused state is Tracking (with the pose or
-  // without), timed as "rig.filter"; the filter is reset when the state leaves Tracking, as one
-  // camera's pipeline does.
+  // With a filter, its estimate on every frame from the first Tracking one on (with the pose or
+  // without: it coasts through Lost), timed as "rig.filter"; the filter is reset when every
+  // camera is back in Initializing, as one camera's pipeline does.
   Result<FrameResult> fuse(const std::vector<FrameResult>& results);
   // Forgets the warm start, the last poses and the filter's history.
   void reset();
@@ -95,7 +95,7 @@ class RigFusion final {
   std::string solver_id_;
   std::unique_ptr<PoseFilter> filter_;
   RigFusionSettings settings_;
-  bool was_tracking_ = false;
+  bool filtering_ = false;  // the filter has run since the rig last reached Tracking
   std::optional<Pose> prior_;  // the last frame's valid, unambiguous pose (common frame)
   std::optional<Pose> last_pose_;  // the last valid pose, and when
   double last_pose_time_s_ = 0.0;
