@@ -35,7 +35,8 @@ struct RigCameraRun final {
 // process).
 core::Result<core::Configuration> cameraConfiguration(core::Configuration configuration,
                                                       const core::PluginRegistry& registry,
-                                                      const core::RigCamera& camera, const std::string& sequence) {
+                                                      const core::RigCamera& camera, const std::string& sequence,
+                                                      const std::string& rig_solver_id) {
   auto source = core::sourceForInput(registry, sequence, std::nullopt);
   if (!source) return source.status();
   const core::PluginInfo* info = registry.find(core::PluginKind::Source, source.value());
@@ -43,6 +44,13 @@ core::Result<core::Configuration> cameraConfiguration(core::Configuration config
   configuration.parameters[source.value()].insert(QString::fromStdString(info->hints.input_parameter),
                                                   QString::fromStdString(sequence));
   configuration.camera_path = camera.camera_path;
+  // The rig solver's and the filter's parameters are the rig's, not a camera's (unless the
+  // camera's own solver is the same plugin).
+  for (const std::string& owner : {rig_solver_id, configuration.filter}) {
+    if (owner.empty() || owner == configuration.solver) continue;
+    configuration.parameters.erase(owner);
+    configuration.default_parameters.erase(owner);
+  }
   configuration.filter.clear();
   configuration.outputs.clear();
   return configuration;
@@ -136,9 +144,10 @@ int runRigProcess(const QCommandLineParser& parser, long long frame_limit) {
     return 2;
   }
 
+  const std::string solver_id = parser.isSet("rig-solver") ? parser.value("rig-solver").toStdString() : kDefaultRigSolver;
   for (const core::RigCamera& camera : rig->cameras) {
     const std::string sequence = (std::filesystem::path(rig_directory) / camera.name).string();
-    auto configuration = cameraConfiguration(base.value(), *registry, camera, sequence);
+    auto configuration = cameraConfiguration(base.value(), *registry, camera, sequence, solver_id);
     if (!configuration) {
       std::fprintf(stderr, "process: camera '%s': %s\n", camera.name.c_str(), configuration.error().c_str());
       return 1;
@@ -159,7 +168,6 @@ int runRigProcess(const QCommandLineParser& parser, long long frame_limit) {
     return 1;
   }
 
-  const std::string solver_id = parser.isSet("rig-solver") ? parser.value("rig-solver").toStdString() : kDefaultRigSolver;
   auto solver = rigSolver(*registry, base.value(), solver_id);
   if (!solver) {
     std::fprintf(stderr, "process: %s\n", solver.error().c_str());

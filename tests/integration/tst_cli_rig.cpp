@@ -213,6 +213,20 @@ class TestCliRig final : public QObject {
     }
   }
 
+  // --set reaches the rig's solver and filter (no camera's pipeline has them); a bad value for
+  // them is refused naming the owner.
+  void rigParametersReachTheRigsSolverAndFilter() {
+    const QString results = work_.filePath("rig-set.csv");
+    Run run = runCli({"process", "--rig", out_, "--filter", "kalman", "--set", "multi-camera.refine=false", "--set",
+                      "kalman.gate_probability=0.99", "--out", results});
+    QVERIFY2(run.exit_code == 0, run.err.constData());
+    QVERIFY(QFile::exists(results));
+    run = runCli({"process", "--rig", out_, "--set", "multi-camera.max_iterations=-3", "--out", work_.filePath("bad.csv")});
+    QCOMPARE(run.exit_code, 2);
+    QVERIFY2(run.err.contains("multi-camera") && run.err.contains("max_iterations"), run.err.constData());
+    QVERIFY(!QFile::exists(work_.filePath("bad.csv")));
+  }
+
   void rigRefusals_data() {
     QTest::addColumn<QStringList>("arguments");
     QTest::addColumn<int>("exit_code");
