@@ -186,7 +186,7 @@ int runRigProcess(const QCommandLineParser& parser, long long frame_limit) {
     return 2;
   }
   auto fusion = core::RigFusion::create(rig.value(), uuv, std::move(solver).value(), solver_id,
-                                        std::move(filter).value(), core::rigFusionSettingsFrom(pipeline_settings.value()));
+                                        std::move(filter).value(), pipeline_settings.value());
   if (!fusion) {
     std::fprintf(stderr, "process: %s\n", fusion.error().c_str());
     return 2;

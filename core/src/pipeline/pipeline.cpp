@@ -539,8 +539,7 @@ void Pipeline::rejectThreeLedJump(double frame_time_s, FrameResult& result) cons
   if (!measurement || !measurement->valid || measurement->homing_only || measurement->n_leds != 3 || !search_pose_)
     return;
   const double age_s = std::max(0.0, frame_time_s - search_pose_time_s_);
-  const double allowed_m = settings_.three_led_max_jump_fraction * search_pose_->range_m() +
-                           settings_.three_led_max_speed_m_s * age_s;
+  const double allowed_m = settings_.threeLedAllowedJump_m(search_pose_->range_m(), age_s);
   const double jump_m = (measurement->pose.position_m - search_pose_->position_m).norm();
   if (jump_m <= allowed_m) return;
   measurement->valid = false;

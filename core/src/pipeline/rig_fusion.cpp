@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
-#include <iomanip>
 #include <limits>
-#include <sstream>
 
+#include "docksight/io/csv.hpp"
 #include "docksight/pose/pose_observations.hpp"
 #include "docksight/pose/reprojection.hpp"
 #include "solver_stage.hpp"
@@ -51,12 +50,6 @@ bool ownPoseVouches(const FrameResult& result) {
   return own && own->valid && !own->homing_only && !own->ambiguous && own->n_leds >= 4;
 }
 
-std::string fixed(double value, int decimals) {
-  std::ostringstream text;
-  text << std::fixed << std::setprecision(decimals) << value;
-  return text.str();
-}
-
 void invalidate(FrameResult& fused, const std::string& why) {
   fused.measurement->valid = false;
   fused.measurement->message = why;
@@ -65,16 +58,8 @@ void invalidate(FrameResult& fused, const std::string& why) {
 
 }  // namespace
 
-RigFusionSettings rigFusionSettingsFrom(const PipelineSettings& settings) {
-  RigFusionSettings rig;
-  rig.three_led_max_jump_fraction = settings.three_led_max_jump_fraction;
-  rig.three_led_max_speed_m_s = settings.three_led_max_speed_m_s;
-  rig.max_misfit_increase_px = settings.rig_max_misfit_increase_px;
-  return rig;
-}
-
 RigFusion::RigFusion(CameraRig rig, UuvModel uuv, std::unique_ptr<PoseSolver> solver, std::string solver_id,
-                     std::unique_ptr<PoseFilter> filter, RigFusionSettings settings)
+                     std::unique_ptr<PoseFilter> filter, PipelineSettings settings)
     : rig_(std::move(rig)),
       uuv_(std::move(uuv)),
       solver_(std::move(solver)),
@@ -92,18 +77,13 @@ void RigFusion::reset() {
 
 Result<std::unique_ptr<RigFusion>> RigFusion::create(CameraRig rig, UuvModel uuv, std::unique_ptr<PoseSolver> solver,
                                                      std::string solver_id, std::unique_ptr<PoseFilter> filter,
-                                                     RigFusionSettings settings) {
+                                                     PipelineSettings settings) {
   if (rig.cameras.empty()) return Status::error("the rig has no camera");
   if (!solver) return Status::error("no pose solver for the rig");
   if (!solver->solvesMultiCamera())
     return Status::error("solver '" + solver_id + "' takes one camera; a rig needs a multi-camera solver (multi-camera)");
   return std::unique_ptr<RigFusion>(new RigFusion(std::move(rig), std::move(uuv), std::move(solver),
                                                   std::move(solver_id), std::move(filter), settings));
-}
-
-double RigFusion::allowedJump_m(const Pose& reference, double age_s) const {
-  return settings_.three_led_max_jump_fraction * reference.range_m() +
-         settings_.three_led_max_speed_m_s * std::max(0.0, age_s);
 }
 
 std::optional<PoseSolution> RigFusion::solve(const MultiCameraSolverInput& input, FrameResult& fused) {
@@ -121,9 +101,9 @@ std::optional<PoseSolution> RigFusion::solve(const MultiCameraSolverInput& input
 std::optional<std::size_t> RigFusion::disagreeingCamera(const MultiCameraSolverInput& input,
                                                         const std::vector<FrameResult>& results,
                                                         const Pose& joint) const {
-  if (!(settings_.max_misfit_increase_px > 0.0)) return std::nullopt;
+  if (!(settings_.rig_max_misfit_increase_px > 0.0)) return std::nullopt;
   std::optional<std::size_t> worst;
-  double worst_increase_px = settings_.max_misfit_increase_px;
+  double worst_increase_px = settings_.rig_max_misfit_increase_px;
   for (std::size_t c = 0; c < input.cameras.size(); ++c) {
     const CameraSightings& camera = input.cameras[c];
     if (camera.correspondences.size() < 4 || !ownPoseVouches(results[c])) continue;
@@ -226,7 +206,6 @@ Result<FrameResult> RigFusion::fuse(const std::vector<FrameResult>& results) {
   if (!disagreement.empty()) {
     // The camera whose own pose rests on the most LEDs is believed, alone, when it is the only
     // one with that many and near the rig's last pose; otherwise nothing tells them apart.
-    const std::string joint_note = disagreement;
     std::optional<std::size_t> best;
     std::size_t best_leds = 0;
     bool tied = false;
@@ -243,10 +222,10 @@ Result<FrameResult> RigFusion::fuse(const std::vector<FrameResult>& results) {
     } else if (last_pose_) {
       const Pose own = poseInCommon(rig_.cameras[*best].mount, results[*best].measurement->pose);
       const double distance_m = (own.position_m - last_pose_->position_m).norm();
-      const double allowed_m = allowedJump_m(*last_pose_, time_s - last_pose_time_s_);
+      const double allowed_m = settings_.threeLedAllowedJump_m(last_pose_->range_m(), time_s - last_pose_time_s_);
       if (distance_m > allowed_m)
-        refusal = "camera '" + rig_.cameras[*best].name + "''s own pose is " + fixed(distance_m, 2) +
-                  " m from the rig's last (at most " + fixed(allowed_m, 2) + " m)";
+        refusal = "camera '" + rig_.cameras[*best].name + "''s own pose is " + formatNumber(distance_m, 2) +
+                  " m from the rig's last (at most " + formatNumber(allowed_m, 2) + " m)";
     }
     if (!refusal.empty()) {
       if (!solution) {
@@ -254,7 +233,7 @@ Result<FrameResult> RigFusion::fuse(const std::vector<FrameResult>& results) {
         solution->solver_id = solver_id_;
       }
       solution->valid = false;
-      solution->message = "the cameras disagree (" + joint_note + ") and " + refusal;
+      solution->message = "the cameras disagree (" + disagreement + ") and " + refusal;
       fused.events.push_back("rig: " + solution->message);
     } else {
       MultiCameraSolverInput alone = input;
@@ -263,7 +242,7 @@ Result<FrameResult> RigFusion::fuse(const std::vector<FrameResult>& results) {
       alone.prior = poseInCommon(rig_.cameras[*best].mount, results[*best].measurement->pose);
       for (std::size_t c = 0; c < identities_by_camera.size(); ++c)
         if (c != *best) identities_by_camera[c].clear();
-      fused.events.push_back("rig: the cameras disagree (" + joint_note + "); camera '" + rig_.cameras[*best].name +
+      fused.events.push_back("rig: the cameras disagree (" + disagreement + "); camera '" + rig_.cameras[*best].name +
                              "' alone, whose own pose rests on the most LEDs (" + std::to_string(best_leds) + ")");
       solution = solve(alone, fused);
     }
@@ -274,22 +253,15 @@ Result<FrameResult> RigFusion::fuse(const std::vector<FrameResult>& results) {
   if (solution) {
     fused.measurement = std::move(solution);
     PoseSolution& pose = *fused.measurement;
-    const bool ambiguous_identity = std::any_of(fused.identities.begin(), fused.identities.end(),
-                                                [](const LedIdentity& identity) { return identity.ambiguous; });
-    // As for one camera (SolverStage): identities the identifier could not tell from a symmetric
-    // assignment give a pose its twin fits as well.
-    if (pose.valid && !pose.ambiguous && ambiguous_identity) {
-      pose.ambiguous = true;
-      if (pose.message.empty()) pose.message = "ambiguous identification: a symmetric assignment of the LEDs fits as well";
-    }
+    flagAmbiguousIdentities(pose, fused.identities);
     const std::size_t used = fused.identities.size();
     if (pose.valid && !pose.homing_only && used == 3 && anchor_) {
       const double age_s = time_s - anchor_time_s_;
       const double jump_m = (pose.pose.position_m - anchor_->position_m).norm();
-      const double allowed_m = allowedJump_m(*anchor_, age_s);
+      const double allowed_m = settings_.threeLedAllowedJump_m(anchor_->range_m(), age_s);
       if (jump_m > allowed_m)
-        invalidate(fused, "three-sighting pose " + fixed(jump_m, 2) + " m from the rig's last pose of four or more (" +
-                              fixed(age_s, 2) + " s before; at most " + fixed(allowed_m, 2) +
+        invalidate(fused, "three-sighting pose " + formatNumber(jump_m, 2) + " m from the rig's last pose of four or more (" +
+                              formatNumber(age_s, 2) + " s before; at most " + formatNumber(allowed_m, 2) +
                               " m): a wrong root or identity, not used");
     }
     if (pose.valid) pose.pixel_noise_factor = noiseFactorOf(results);

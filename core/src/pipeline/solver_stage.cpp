@@ -25,6 +25,14 @@ std::vector<Correspondence> correspondencesFor(const std::vector<Detection>& det
   return correspondences;
 }
 
+void flagAmbiguousIdentities(PoseSolution& solution, const std::vector<LedIdentity>& identities) {
+  if (!solution.valid || solution.ambiguous ||
+      std::none_of(identities.begin(), identities.end(), [](const LedIdentity& identity) { return identity.ambiguous; }))
+    return;
+  solution.ambiguous = true;
+  if (solution.message.empty()) solution.message = "ambiguous identification: a symmetric assignment of the LEDs fits as well";
+}
+
 std::optional<PoseSolution> SolverStage::solve(const std::vector<Detection>& detections,
                                                const std::vector<LedIdentity>& identities,
                                                const std::optional<Pose>& prior, StageLog& log,
@@ -42,15 +50,7 @@ std::optional<PoseSolution> SolverStage::solve(const std::vector<Detection>& det
     return std::nullopt;
   }
   PoseSolution solution = std::move(solved).value();
-  // A pose from identities the identifier could not tell from another assignment (a ring's
-  // roll, a cross of fins without an attitude window) fits them, and its symmetric twin as
-  // well: it says so.
-  if (solution.valid && !solution.ambiguous &&
-      std::any_of(identities.begin(), identities.end(), [](const LedIdentity& identity) { return identity.ambiguous; })) {
-    solution.ambiguous = true;
-    if (solution.message.empty())
-      solution.message = "ambiguous identification: a symmetric assignment of the LEDs fits as well";
-  }
+  flagAmbiguousIdentities(solution, identities);
   if (noise_scale && solution.valid && !solution.homing_only && solution.covariance) {
     // Only a pose with spare equations says how good its centroids were; an ambiguous one may
     // be the wrong root, whose residuals say nothing about the noise.

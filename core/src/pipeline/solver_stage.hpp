@@ -31,6 +31,11 @@ class SolverStage final {
   const UuvModel& uuv_;
 };
 
+// A valid pose from identities the identifier could not tell from another assignment (a ring's
+// roll, a cross of fins without an attitude window) fits them, and its symmetric twin as well:
+// it is flagged ambiguous and says so.
+void flagAmbiguousIdentities(PoseSolution& solution, const std::vector<LedIdentity>& identities);
+
 // Each identified detection as the solver sees it: the model LED, the pixel and its noise.
 std::vector<Correspondence> correspondencesFor(const std::vector<Detection>& detections,
                                                const std::vector<LedIdentity>& identities);

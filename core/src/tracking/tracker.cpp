@@ -138,13 +138,8 @@ void Tracker::reset() {
   last_time_s_.reset();
   last_interval_s_ = 0.0;
   frames_in_state_ = 0;
-  init_started_ = false;
-  init_hold_since_s_.reset();
-  init_layout_wait_since_s_.reset();
+  restartInitializingSearch();
   init_hold_note_.clear();
-  init_shed_lights_.clear();
-  init_shortened_for_px_.clear();
-  init_shed_check_pending_ = false;
   pending_command_us_.reset();
   command_time_s_ = 0.0;
   last_command_us_.reset();
@@ -239,12 +234,7 @@ void Tracker::transition(Step& step, TrackerState next, const std::string& reaso
     case TrackerState::Initializing:
       associator_.clear();
       ambient_ceiling_us_.reset();
-      init_started_ = false;
-      init_hold_since_s_.reset();
-      init_layout_wait_since_s_.reset();
-      init_shed_lights_.clear();
-      init_shortened_for_px_.clear();
-      init_shed_check_pending_ = false;
+      restartInitializingSearch();
       schedule_value_.reset();
       break;
     case TrackerState::Acquiring:
@@ -258,6 +248,14 @@ void Tracker::transition(Step& step, TrackerState next, const std::string& reaso
       lost_last_step_s_ = step.now_s;
       break;
   }
+}
+
+void Tracker::restartInitializingSearch() {
+  init_started_ = false;
+  init_hold_since_s_.reset();
+  init_layout_wait_since_s_.reset();
+  init_shed_lights_.clear();
+  init_shortened_for_px_.clear();
 }
 
 void Tracker::command(Step& step, double exposure_us) {
@@ -318,8 +316,8 @@ void Tracker::handleInitializing(Step& step) {
   if (candidates > 0 && shorter && waitForLayout(step)) return;
   if (candidates > 0 && shorter) {
     command(step, *shorter);
-    init_shortened_for_px_ = candidate_px;
-    init_shed_check_pending_ = step.input.exposure_control;
+    // A recording applies no shortening, so none can shed anything.
+    if (step.input.exposure_control) init_shortened_for_px_ = candidate_px;
     init_layout_wait_since_s_.reset();
     if (step.input.exposure_control) {
       init_hold_since_s_.reset();
@@ -351,15 +349,13 @@ void Tracker::handleInitializing(Step& step) {
 std::size_t Tracker::setAsideReturningLights(const Step& step, std::vector<cv::Point2d>& candidate_px) {
   // The candidates the last shortening was for and that its first settled frame no longer
   // shows were shed by it: ambient glow and lamps stay shed at shorter exposures.
-  if (init_shed_check_pending_) {
-    for (const cv::Point2d& p : init_shortened_for_px_) {
-      const bool still_seen = std::any_of(candidate_px.begin(), candidate_px.end(), [&](const cv::Point2d& q) {
-        return distance(p, q) <= settings_.acquire_drift_px;
-      });
-      if (!still_seen) init_shed_lights_.push_back({p, step.now_s, false});
-    }
-    init_shed_check_pending_ = false;
+  for (const cv::Point2d& p : init_shortened_for_px_) {
+    const bool still_seen = std::any_of(candidate_px.begin(), candidate_px.end(), [&](const cv::Point2d& q) {
+      return distance(p, q) <= settings_.acquire_drift_px;
+    });
+    if (!still_seen) init_shed_lights_.push_back({p, step.now_s, false});
   }
+  init_shortened_for_px_.clear();
   // One that is back where a shortening shed it, after init_return_min_absence_s away,
   // brightens: an approaching UUV's LED. Shortening for it again would chase it for ever and
   // lose its dimmer neighbours; it does not count while it stays. One back sooner flickered at

@@ -23,6 +23,11 @@ struct PipelineSettings final {
   // the UUV can travel since at three_led_max_speed_m_s.
   double three_led_max_jump_fraction{};
   double three_led_max_speed_m_s{};
+  // That allowance: how far a three-LED pose may lie from a pose at `reference_range_m` solved
+  // `age_s` before (the rig's checks use it too).
+  double threeLedAllowedJump_m(double reference_range_m, double age_s) const {
+    return three_led_max_jump_fraction * reference_range_m + three_led_max_speed_m_s * (age_s > 0.0 ? age_s : 0.0);
+  }
   std::size_t search_min_leds{};
   double search_hull_margin_m{};
   double search_image_margin_px{};

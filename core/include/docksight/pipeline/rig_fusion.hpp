@@ -25,26 +25,14 @@ namespace docksight::core {
 // The cameras' frames of one instant: the same frame number, stamps at most this far apart.
 inline constexpr std::int64_t kRigSameInstant_ns = 1'000'000;
 
-// The checks a rig's pose passes, from the pipeline owner's parameters (pipeline_settings.hpp)
-// that say the same for one camera.
-struct RigFusionSettings final {
-  // A pose from three sightings (several exact solutions, a wrong identity fits exactly) is
-  // kept only near the rig's last pose of four or more: within this fraction of its range plus
-  // three_led_max_speed_m_s times its age.
-  double three_led_max_jump_fraction = 0.1;
-  double three_led_max_speed_m_s = 2.0;
-  // rig_max_misfit_increase_px (0: no check).
-  double max_misfit_increase_px = 1.0;
-};
-RigFusionSettings rigFusionSettingsFrom(const PipelineSettings& settings);
-
 class RigFusion final {
  public:
   // `solver` must take a rig (PoseSolver::solvesMultiCamera); `filter` (optional) smooths the
-  // rig's pose; both configured by the caller.
+  // rig's pose; both configured by the caller. `settings`: the pipeline owner's parameters, whose
+  // three-LED allowance and rig_max_misfit_increase_px the checks below use.
   static Result<std::unique_ptr<RigFusion>> create(CameraRig rig, UuvModel uuv, std::unique_ptr<PoseSolver> solver,
                                                    std::string solver_id, std::unique_ptr<PoseFilter> filter = nullptr,
-                                                   RigFusionSettings settings = {});
+                                                   PipelineSettings settings = pipelineParameterBinder().defaults());
 
   // `results`: one per rig camera, in the rig's order, all of one instant (else an error
   // naming the camera that differs). The fused result carries:
@@ -54,8 +42,8 @@ class RigFusion final {
   //    two cameras appears twice; candidates and regions of interest are left out;
   //  - the most advanced tracker state of any camera (Tracking, else Acquiring, Lost,
   //    Initializing), or single_frame when every camera solved single frames;
-  //  - every camera's events and stage timings, prefixed with the camera's name, its own, and
-  //    the rig solve's time as "rig.solve";
+  //  - every camera's events and stage timings, prefixed with the camera's name, then the
+  //    rig's own events ("rig: ...") and the rig solve's time as "rig.solve";
   //  - the multi-camera solver's pose in the common frame, warm-started from the last frame's
   //    valid pose; none when no camera identified an LED. It is ambiguous when any identity
   //    used is. Its pixel noise factor is the cameras' own (PoseSolution::pixel_noise_factor
@@ -63,11 +51,12 @@ class RigFusion final {
   // The checks, each with its reason in the events and the pose's message:
   //  - a camera that identified three or more LEDs and whose own pose refused them (a wrong
   //    root or identity, a misfit) adds none of them;
-  //  - cameras that disagree (RigFusionSettings::max_misfit_increase_px) leave the pose to the
+  //  - cameras that disagree (rig_max_misfit_increase_px) leave the pose to the
   //    one camera whose own pose rests on the most LEDs, solved alone, when no other has as
   //    many and it is near the rig's last valid pose (the three-sighting allowance); otherwise
   //    the pose is invalid;
-  //  - a pose from three sightings far from the last one of four or more is invalid.
+  //  - a pose from three sightings (several exact solutions; a wrong identity fits exactly) far
+  //    from the last one of four or more (the three-LED allowance) is invalid.
   // With a filter, its estimate on every frame from the first Tracking one on (with the pose or
   // without: it coasts through Lost), timed as "rig.filter"; the filter is reset when every
   // camera is back in Initializing, as one camera's pipeline does.
@@ -80,21 +69,19 @@ class RigFusion final {
 
  private:
   RigFusion(CameraRig rig, UuvModel uuv, std::unique_ptr<PoseSolver> solver, std::string solver_id,
-            std::unique_ptr<PoseFilter> filter, RigFusionSettings settings);
+            std::unique_ptr<PoseFilter> filter, PipelineSettings settings);
   // One solve of `input`; its failure is an event of `fused`.
   std::optional<PoseSolution> solve(const MultiCameraSolverInput& input, FrameResult& fused);
   // The camera whose LEDs fit the joint pose much worse than its own pose fits them, if any.
   std::optional<std::size_t> disagreeingCamera(const MultiCameraSolverInput& input,
                                                const std::vector<FrameResult>& results, const Pose& joint) const;
-  // How far a pose may be from `reference`, solved `age_s` before, to be the same UUV.
-  double allowedJump_m(const Pose& reference, double age_s) const;
 
   CameraRig rig_;
   UuvModel uuv_;
   std::unique_ptr<PoseSolver> solver_;
   std::string solver_id_;
   std::unique_ptr<PoseFilter> filter_;
-  RigFusionSettings settings_;
+  PipelineSettings settings_;
   bool filtering_ = false;  // the filter has run since the rig last reached Tracking
   std::optional<Pose> prior_;  // the last frame's valid, unambiguous pose (common frame)
   std::optional<Pose> last_pose_;  // the last valid pose, and when

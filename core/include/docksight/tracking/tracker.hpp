@@ -142,6 +142,8 @@ class Tracker final {
   // Initializing: removes from `candidate_px` the candidates back where a shortening shed a
   // light (brightening: an approaching UUV's LED, not ambient light) and returns how many.
   std::size_t setAsideReturningLights(const Step& step, std::vector<cv::Point2d>& candidate_px);
+  // Initializing's search from the start: its start exposure, hold, layout wait and shed lights.
+  void restartInitializingSearch();
   void confirmTracks(Step& step);
   // The persistence rule's "stays put": within acquire_drift_px + acquire_drift_speed_px_s x its
   // age of the spot it appeared at.
@@ -201,8 +203,8 @@ class Tracker final {
     bool returned = false;
   };
   std::vector<ShedLight> init_shed_lights_;
-  std::vector<cv::Point2d> init_shortened_for_px_;  // the candidates the last shortening was for
-  bool init_shed_check_pending_ = false;            // its first settled frame is still to come
+  // The candidates the last shortening was for, until its first settled frame tells which it shed.
+  std::vector<cv::Point2d> init_shortened_for_px_;
 
   std::optional<double> pending_command_us_;  // sent, not yet seen applied
   double command_time_s_ = 0.0;
