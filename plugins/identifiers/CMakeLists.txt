@@ -2,3 +2,4 @@
 add_subdirectory(geometry)
 add_subdirectory(flashing)
 add_subdirectory(colour)
+add_subdirectory(ground-truth)

@@ -41,6 +41,7 @@ class TestCli final : public QObject {
   void simulateRefusesBadImageEffects_data();
   void simulateRefusesBadImageEffects();
   void evalScoresASequence();
+  void evalWithTruthIdentities();
   void simulateExposureIsChosen();
   void singleFrameCarriesNothingBetweenFrames();
   void sourceShortcutsAreChecked_data();
@@ -285,6 +286,24 @@ void TestCli::evalScoresASequence() {
   QCOMPARE(both.exit_code, 2);
   const Run no_truth = runCli({"eval", "--input", work_.path()});
   QVERIFY(no_truth.exit_code != 0);
+}
+
+// The "ground-truth" identifier names the LEDs from truth.csv (the report's identification taken as
+// solved): every identified frame is right, none wrong or ambiguous.
+void TestCli::evalWithTruthIdentities() {
+  const QString json = work_.filePath("eval-truth.json");
+  const Run run = runCli({"eval", "--input", sequence(), "--identifier", "ground-truth", "--json", json});
+  QVERIFY2(run.exit_code == 0, run.err.constData());
+  QFile file(json);
+  QVERIFY(file.open(QIODevice::ReadOnly));
+  const QJsonObject root = QJsonDocument::fromJson(file.readAll()).object();
+  const QJsonObject detection = root.value("detection").toObject();
+  QCOMPARE(detection.value("frames").toInt(), 12);
+  QVERIFY2(detection.value("frames_all_identities_right").toDouble() > 0.9, run.out.constData());
+  QCOMPARE(detection.value("frames_wrong_identity_valid_pose").toDouble(), 0.0);
+  QCOMPARE(detection.value("frames_wrong_identity_invalid_pose").toDouble(), 0.0);
+  QCOMPARE(detection.value("frames_ambiguous").toDouble(), 0.0);
+  QVERIFY(root.value("table1").toObject().value("5+").toObject().value("count").toInt() > 0);
 }
 
 // --single-frame solves every frame alone: the rows of frames 6-11 are the same whether the

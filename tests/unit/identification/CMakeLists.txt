@@ -4,3 +4,5 @@ docksight_add_qtest(tst_flash_decoder SOURCES tst_flash_decoder.cpp LIBRARIES do
   LABELS identification)
 docksight_add_qtest(tst_colour_identifier SOURCES tst_colour_identifier.cpp LIBRARIES docksight_colour_identifier
   LABELS identification)
+docksight_add_qtest(tst_truth_identifier SOURCES tst_truth_identifier.cpp LIBRARIES docksight_truth_identifier
+  LABELS identification)
