@@ -1,6 +1,7 @@
 #include "docksight/detection/led_shape.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -87,6 +88,9 @@ namespace {
 struct PeakSample final {
   double centre = 0.0;
   double brightest_around = 0.0;  // of the points sampled inside the image (-infinity when none is)
+  // The median of eight points twice as far out (the level the blob sits on); the brightest
+  // around when none of them is inside the image.
+  double local_background = 0.0;
 };
 
 // The blob's centre and the brightest of eight points around it just outside the blob (half its
@@ -113,11 +117,23 @@ std::optional<PeakSample> samplePeak(const cv::Mat& channel, const BlobMeasureme
   if (!centre) return std::nullopt;
   PeakSample sample{*centre, -std::numeric_limits<double>::infinity()};
   const double reach_px = std::max(min_reach_px, 0.5 * std::max(blob.bounding_box.width, blob.bounding_box.height) + 2.0);
+  std::array<double, 8> far{};
+  std::size_t far_count = 0;
   for (int k = 0; k < 8; ++k) {
-    if (off_column && (k == 2 || k == 6)) continue;  // straight below and above
     const double angle = k * CV_PI / 4.0;
-    const auto around = mean3(blob.centroid_px.x + reach_px * std::cos(angle), blob.centroid_px.y + reach_px * std::sin(angle));
+    const double dx = std::cos(angle), dy = std::sin(angle);
+    if (const auto level = mean3(blob.centroid_px.x + 2.0 * reach_px * dx, blob.centroid_px.y + 2.0 * reach_px * dy))
+      far[far_count++] = *level;
+    if (off_column && (k == 2 || k == 6)) continue;  // straight below and above
+    const auto around = mean3(blob.centroid_px.x + reach_px * dx, blob.centroid_px.y + reach_px * dy);
     if (around) sample.brightest_around = std::max(sample.brightest_around, *around);
+  }
+  if (far_count > 0) {
+    const auto middle = far.begin() + static_cast<std::ptrdiff_t>(far_count / 2);
+    std::nth_element(far.begin(), middle, far.begin() + static_cast<std::ptrdiff_t>(far_count));
+    sample.local_background = *middle;
+  } else {
+    sample.local_background = sample.brightest_around;
   }
   return sample;
 }
@@ -136,6 +152,18 @@ double centralPeakContrast(const cv::Mat& channel, const BlobMeasurement& blob, 
   if (!sample || !(sample->centre > background)) return -1.0;
   if (!std::isfinite(sample->brightest_around)) return 1.0;  // nothing around inside the image
   return std::max(-1.0, (sample->centre - sample->brightest_around) / (sample->centre - background));
+}
+
+double localPeakContrast(const cv::Mat& channel, const BlobMeasurement& blob, double background,
+                         double min_reach_px) {
+  const auto sample = samplePeak(channel, blob, min_reach_px, true);
+  if (!sample) return -1.0;
+  if (!std::isfinite(sample->brightest_around)) return 1.0;  // nothing around inside the image
+  if (!(sample->centre > sample->local_background)) return -1.0;
+  const double height = sample->centre - sample->local_background;
+  // On the water (or a glow lower than the blob's own height) the frame-level rule judges it.
+  if (!(sample->local_background - background > height)) return 1.0;
+  return std::max(-1.0, (sample->centre - sample->brightest_around) / height);
 }
 
 double sampledMedian(const cv::Mat& channel) {

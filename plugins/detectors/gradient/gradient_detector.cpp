@@ -32,6 +32,7 @@ const core::ParameterBinder<GradientParameters>& gradientParameterBinder() {
        {"channel", core::ParameterField<P>::choice(&P::channel, core::channelChoices())},
        {"core_min_contrast_fraction", &P::core_min_contrast_fraction},
        {"min_peak_contrast", &P::min_peak_contrast},
+       {"min_local_contrast", &P::min_local_contrast},
        {"halo_area_ratio", {&P::shape, &Shape::halo_area_ratio}},
        {"surface_min_area_px", {&P::shape, &Shape::surface_min_area_px}},
        {"max_elongation", {&P::shape, &Shape::max_elongation}},
@@ -125,9 +126,11 @@ Result<std::vector<core::Detection>> GradientDetector::detect(const core::Detect
   core::LedShapeRules rules = parameters_.shape;
   rules.surface_min_area_px = 0.0;
   const double surface_area_px = core::scaledArea_px(parameters_.shape.surface_min_area_px, scene_scale);
-  // The water's level, against which a blob's height is judged (the peak contrast rule).
+  // The water's level, against which a blob's height is judged (the peak contrast rules).
   const double background =
-      parameters_.min_peak_contrast > -1.0 && !measurements_.empty() ? core::sampledMedian(mono) : 0.0;
+      (parameters_.min_peak_contrast > -1.0 || parameters_.min_local_contrast > -1.0) && !measurements_.empty()
+          ? core::sampledMedian(mono)
+          : 0.0;
   for (core::BlobMeasurement& blob : measurements_) {
     if (!last_scan_full_ && !core::insideAny(input.regions_of_interest, blob.centroid_px)) continue;
     const double enclosed_px = 0.25 * CV_PI * static_cast<double>(blob.bounding_box.area());
@@ -138,6 +141,8 @@ Result<std::vector<core::Detection>> GradientDetector::detect(const core::Detect
         !core::centrallyPeaked(mono, blob, parameters_.peak_margin_fraction * full_scale))
       continue;
     if (parameters_.min_peak_contrast > -1.0 && core::centralPeakContrast(mono, blob, background) < parameters_.min_peak_contrast)
+      continue;
+    if (parameters_.min_local_contrast > -1.0 && core::localPeakContrast(mono, blob, background) < parameters_.min_local_contrast)
       continue;
     blob.centroid_px = shape.centroid_px;
     const double certainty = core::gradientCertainty(blob.mean_level, kMaxGradient, parameters_.weight);

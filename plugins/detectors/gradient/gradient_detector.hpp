@@ -37,6 +37,7 @@ struct GradientParameters final {
   core::ChannelChoice channel = core::ChannelChoice::Luminance;
   double core_min_contrast_fraction{};
   double min_peak_contrast{};
+  double min_local_contrast{};
   core::LedShapeRules shape;
   double peak_margin_fraction{};
   int full_scan_interval_frames{};

@@ -31,6 +31,7 @@ const core::ParameterBinder<ThresholdParameters>& thresholdParameterBinder() {
        {"channel", core::ParameterField<P>::choice(&P::channel, core::channelChoices())},
        {"core_min_contrast_fraction", &P::core_min_contrast_fraction},
        {"min_peak_contrast", &P::min_peak_contrast},
+       {"min_local_contrast", &P::min_local_contrast},
        {"halo_area_ratio", {&P::shape, &Shape::halo_area_ratio}},
        {"surface_min_area_px", {&P::shape, &Shape::surface_min_area_px}},
        {"max_elongation", {&P::shape, &Shape::max_elongation}},
@@ -106,9 +107,11 @@ Result<std::vector<core::Detection>> ThresholdDetector::detect(const core::Detec
   const int max_glow_px = static_cast<int>(std::ceil(std::sqrt(core::scaledArea_px(parameters_.shape.surface_min_area_px, scale))));
   std::vector<core::Detection> detections;
   detections.reserve(measurements_.size());
-  // The water's level, against which a blob's height is judged (the peak contrast rule).
+  // The water's level, against which a blob's height is judged (the peak contrast rules).
   const double background =
-      parameters_.min_peak_contrast > -1.0 && !measurements_.empty() ? core::sampledMedian(mono) : 0.0;
+      (parameters_.min_peak_contrast > -1.0 || parameters_.min_local_contrast > -1.0) && !measurements_.empty()
+          ? core::sampledMedian(mono)
+          : 0.0;
   for (core::BlobMeasurement& blob : measurements_) {
     if (!last_scan_full_ && !core::insideAny(input.regions_of_interest, blob.centroid_px)) continue;
     const core::LedShapeAssessment shape = core::assessLedShape(blob, input.camera, scale, parameters_.shape);
@@ -119,6 +122,9 @@ Result<std::vector<core::Detection>> ThresholdDetector::detect(const core::Detec
     // A saturated core's surroundings lie beyond its glow.
     if (parameters_.min_peak_contrast > -1.0 &&
         core::centralPeakContrast(mono, blob, background, halo_radius_px + 2.0) < parameters_.min_peak_contrast)
+      continue;
+    if (parameters_.min_local_contrast > -1.0 &&
+        core::localPeakContrast(mono, blob, background, halo_radius_px + 2.0) < parameters_.min_local_contrast)
       continue;
     const double certainty = core::thresholdCertainty(blob.mean_intensity, blob.area_px, full_scale, rules);
     detections.push_back(core::detectionFromBlob(blob, full_scale, certainty, kPluginId));

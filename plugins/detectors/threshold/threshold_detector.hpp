@@ -31,6 +31,7 @@ struct ThresholdParameters final {
   core::ChannelChoice channel = core::ChannelChoice::Luminance;
   double core_min_contrast_fraction{};
   double min_peak_contrast{};
+  double min_local_contrast{};
   core::LedShapeRules shape;
   int full_scan_interval_frames{};
 };

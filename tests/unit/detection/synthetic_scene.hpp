@@ -69,4 +69,33 @@ inline cv::Mat render(const SyntheticScene& scene, int depth = CV_8U) {
   return out;
 }
 
+// One feature (a Gaussian of `sigma_px` and `height`) either on the water (40, 640 x 480) or on a
+// daylit band across the top 160 rows (115) mottled by bumps of 4-7 levels every 9 px (the one
+// at the feature left out), as the barge's daylight looks near the surface. `centre` receives
+// where the feature is.
+inline cv::Mat mottledBandScene(bool band, double sigma_px, double height, cv::Point2d& centre) {
+  cv::Mat level(480, 640, CV_32FC1, cv::Scalar(40.0));
+  centre = cv::Point2d(320.0, band ? 80.0 : 300.0);
+  const auto addBump = [&level](cv::Point2d at, double sigma, double peak) {
+    const int reach = static_cast<int>(std::ceil(4.0 * sigma));
+    for (int y = std::max(0, static_cast<int>(at.y) - reach); y <= std::min(level.rows - 1, static_cast<int>(at.y) + reach); ++y)
+      for (int x = std::max(0, static_cast<int>(at.x) - reach); x <= std::min(level.cols - 1, static_cast<int>(at.x) + reach); ++x) {
+        const double r2 = (x - at.x) * (x - at.x) + (y - at.y) * (y - at.y);
+        level.at<float>(y, x) += static_cast<float>(peak * std::exp(-0.5 * r2 / (sigma * sigma)));
+      }
+  };
+  if (band) {
+    level(cv::Rect(0, 0, 640, 160)).setTo(115.0);
+    cv::RNG rng(7);
+    for (int y = 4; y < 160; y += 9)
+      for (int x = 4; x < 640; x += 9)
+        if (std::hypot(x - centre.x, y - centre.y) > 5.0)
+          addBump({x + rng.uniform(-2.0, 2.0), y + rng.uniform(-2.0, 2.0)}, 3.5, rng.uniform(4.0, 7.0));
+  }
+  addBump(centre, sigma_px, height);
+  cv::Mat image;
+  level.convertTo(image, CV_8UC1);
+  return image;
+}
+
 }  // namespace docksight::testing

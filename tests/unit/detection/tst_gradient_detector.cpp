@@ -340,6 +340,29 @@ class TestGradientDetector final : public QObject {
     }
   }
 
+  // The local-contrast rule on the gradient's blobs: a faint compact light on the daylit,
+  // mottled band is kept, and so is one on the water, where the rule leaves a blob to the
+  // frame-level one.
+  void localContrastKeepsCompactLights_data() {
+    QTest::addColumn<bool>("band");
+    QTest::newRow("faint light on the band") << true;
+    QTest::newRow("faint light over the water") << false;
+  }
+  void localContrastKeepsCompactLights() {
+    QFETCH(bool, band);
+    cv::Point2d centre;
+    const Frame frame = frameOf(mottledBandScene(band, 1.0, 25.0, centre));
+    for (double rule : {-1.0, 0.6}) {
+      GradientDetector gradient;
+      QVERIFY(gradient.setParameters(parameters({{"min_local_contrast", rule}})).isOk());
+      const auto detections = run(gradient, frame);
+      QVERIFY(detections.isOk());
+      QVERIFY2(std::any_of(detections->begin(), detections->end(),
+                           [&](const Detection& d) { return cv::norm(d.centroid_px - centre) < 2.0; }),
+               qPrintable(QString("rule %1").arg(rule)));
+    }
+  }
+
   void rejectsABrightAmbientVeil() {
     SyntheticScene scene = fiveLeds();
     scene.veil_peak = 200.0;  // sunlight through the surface: bright but smooth

@@ -234,6 +234,46 @@ class TestThresholdDetector final : public QObject {
     QCOMPARE(nearCentre(0.05), kept ? 1 : 0);
   }
 
+  // The local-contrast rule: on a raised background (a daylit, mottled band near the surface) a
+  // light is compact and keeps most of its height above the band, the band's highest bump has
+  // its neighbours about as bright around it; on the water the rule leaves a blob to the
+  // frame-level one.
+  void localContrastRefusesBumpsOfABrightBackground_data() {
+    QTest::addColumn<bool>("band");           // a bright band (115) over water at 40
+    QTest::addColumn<double>("sigma_px");     // the feature's spread: an LED's blur, or a bump
+    QTest::addColumn<double>("height");       // its peak above what it sits on
+    QTest::addColumn<bool>("kept");
+    QTest::newRow("faint light on the band") << true << 1.0 << 20.0 << true;
+    QTest::newRow("bright light on the band") << true << 1.5 << 120.0 << true;
+    QTest::newRow("the band's highest bump") << true << 3.5 << 10.0 << false;
+    QTest::newRow("faint light over the water") << false << 1.0 << 20.0 << true;
+    QTest::newRow("a wide glow over the water") << false << 4.0 << 30.0 << true;
+  }
+  void localContrastRefusesBumpsOfABrightBackground() {
+    QFETCH(bool, band);
+    QFETCH(double, sigma_px);
+    QFETCH(double, height);
+    QFETCH(bool, kept);
+    cv::Point2d centre;
+    const cv::Mat image = docksight::testing::mottledBandScene(band, sigma_px, height, centre);
+    const Frame frame = frameOf(image);
+    DetectorInput input;
+    input.frame = &frame;
+    const auto nearCentre = [&](double min_local_contrast) {
+      ThresholdDetector detector;
+      const auto set = detector.setParameters(
+          parameters({{"min_local_contrast", min_local_contrast}, {"erode_px", std::int64_t{1}}, {"dilate_px", std::int64_t{1}}}));
+      if (!set.isOk()) return -1;
+      auto detections = detector.detect(input);
+      if (!detections.isOk()) return -1;
+      int count = 0;
+      for (const Detection& d : detections.value()) count += std::hypot(d.centroid_px.x - centre.x, d.centroid_px.y - centre.y) < 3.0;
+      return count;
+    };
+    QCOMPARE(nearCentre(-1.0), 1);  // the rule off: found
+    QCOMPARE(nearCentre(0.6), kept ? 1 : 0);
+  }
+
   void regionsOfInterest() {
     const SyntheticScene scene = fiveLeds();
     const Frame frame = frameOf(render(scene));

@@ -68,6 +68,19 @@ bool centrallyPeaked(const cv::Mat& channel, const BlobMeasurement& blob, double
 double centralPeakContrast(const cv::Mat& channel, const BlobMeasurement& blob, double background,
                            double min_reach_px = 0.0);
 
+// The same height judged against the level the blob sits on, for a blob on a raised background:
+// (centre - brightest around) / (centre - local background), the local background the median of
+// eight points twice as far out as those around (each a 3 x 3 mean). It applies when that
+// background stands higher above `background` (the frame's water level, sampledMedian()) than
+// the blob stands above it; a blob on the water, or on a glow lower than its own height, gets 1
+// (the frame-level rule above judges it). A light is compact: its glow falls to the background
+// within the first ring, so it keeps most of its height (0.6-1) on a daylit or lit background
+// too; a gentle bump of a mottled bright background (daylight near the surface, a lit wall) is
+// still rising at the first ring and keeps under half. -1 when the centre is no brighter than
+// its local background.
+double localPeakContrast(const cv::Mat& channel, const BlobMeasurement& blob, double background,
+                         double min_reach_px = 0.0);
+
 // The median of an 8- or 16-bit single-channel image over every fourth pixel of every fourth
 // row (16-bit levels binned by 64): the water and the walls fill most of a frame.
 double sampledMedian(const cv::Mat& channel);
