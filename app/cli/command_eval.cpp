@@ -162,7 +162,23 @@ struct DetectionScore {
   }
 };
 
-void printTable(const core::PoseErrorStatistics& statistics) {
+// The filter's pose of a frame in the solver's terms, for the same scoring: valid as the
+// filter says, its covariance (Euler form), the frame's LED count and ambiguity.
+core::PoseSolution filteredSolution(const core::FrameResult& result) {
+  core::PoseSolution solution;
+  const core::PoseEstimate& estimate = *result.estimate;
+  solution.valid = estimate.valid;
+  solution.pose = estimate.pose;
+  solution.covariance = estimate.covariance;
+  if (result.measurement) {
+    solution.n_leds = result.measurement->n_leds;
+    solution.ambiguous = result.measurement->ambiguous;
+  }
+  return solution;
+}
+
+// `solver_figures`: the solver's iterations too (a filter's pose has none).
+void printTable(const core::PoseErrorStatistics& statistics, bool solver_figures = true) {
   const char* rows[] = {"range (% of range)", "bearing (deg)", "elevation (deg)", "roll (deg)", "pitch (deg)",
                         "yaw (deg)"};
   std::printf("\nTable 1: standard deviation of error (DockSight | report)\n");
@@ -197,11 +213,13 @@ void printTable(const core::PoseErrorStatistics& statistics) {
              statistics.byRange(3));
   print_bins("Standard deviation of error against yaw off nose-on (Figures 43-44), 3+ LEDs", "yaw deg",
              statistics.byYaw(3));
-  const core::IterationStatistics it = statistics.iterations();
-  std::printf("\nSolver iterations: %zu solves, mean %.2f; plain Newton %zu (mean %.2f), restricted step %zu "
-              "(mean %.2f), at most %d. Report: plain 3.3, modified 5.4, at most 9.\n",
-              it.solves, it.mean_iterations, it.plain_solves, it.plain_mean_iterations, it.restricted_solves,
-              it.restricted_mean_iterations, it.max_iterations);
+  if (solver_figures) {
+    const core::IterationStatistics it = statistics.iterations();
+    std::printf("\nSolver iterations: %zu solves, mean %.2f; plain Newton %zu (mean %.2f), restricted step %zu "
+                "(mean %.2f), at most %d. Report: plain 3.3, modified 5.4, at most 9.\n",
+                it.solves, it.mean_iterations, it.plain_solves, it.plain_mean_iterations, it.restricted_solves,
+                it.restricted_mean_iterations, it.max_iterations);
+  }
   std::printf("Frames: %zu, no pose: %zu, homing only: %zu, ambiguous: %zu\n", statistics.frames(),
               statistics.invalidCount(), statistics.homingCount(), statistics.ambiguousCount());
 }
@@ -274,6 +292,10 @@ int runEvalCommand(const QStringList& arguments) {
   }
   core::PoseErrorStatistics statistics;
   core::PoseConsistency consistency;
+  // The filter's pose, scored the same way, when a filter runs.
+  core::PoseErrorStatistics filtered_statistics;
+  core::PoseConsistency filtered_consistency;
+  bool filtered = false;
   DetectionScore detection;
   long long processed = 0;
   const auto started = std::chrono::steady_clock::now();
@@ -296,6 +318,12 @@ int runEvalCommand(const QStringList& arguments) {
     statistics.add(result->frame->truth->pose, result->measurement.value_or(core::PoseSolution{}));
     consistency.add(result->frame->truth->pose, result->measurement.value_or(core::PoseSolution{}));
     detection.add(result.value(), radius_px);
+    if (result->estimate) {
+      filtered = true;
+      const core::PoseSolution solution = filteredSolution(result.value());
+      filtered_statistics.add(result->frame->truth->pose, solution);
+      filtered_consistency.add(result->frame->truth->pose, solution);
+    }
   }
   const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   pipeline.stop();
@@ -306,6 +334,12 @@ int runEvalCommand(const QStringList& arguments) {
               pipeline.mode() == core::PipelineMode::SingleFrame ? "single frame" : "tracking");
   printTable(statistics);
   printConsistency(consistency);
+  if (filtered) {
+    std::printf("\nThe filter's pose (the same frames; LED counts are the frame's measurement's)\n");
+    printTable(filtered_statistics, false);
+    printConsistency(filtered_consistency);
+    std::printf("\n");
+  }
   const QJsonObject detection_json = detection.toJson();
   std::printf("Detection: recall %.3f (any fused detection), %.3f (identified); false reported per frame %.3f; "
               "identification accuracy %.3f\n",
@@ -339,6 +373,11 @@ int runEvalCommand(const QStringList& arguments) {
     QJsonObject json = statistics.toJson();
     json.insert("detection", detection_json);
     json.insert("nees", consistency.toJson());
+    if (filtered) {
+      QJsonObject filtered_json = filtered_statistics.toJson();
+      filtered_json.insert("nees", filtered_consistency.toJson());
+      json.insert("filtered", filtered_json);
+    }
     json.insert("frames_per_second", fps);
     json.insert("solver", QString::fromStdString(pipeline.solverId()));
     json.insert("input", parser.value("input"));

@@ -42,6 +42,7 @@ class TestCli final : public QObject {
   void simulateRefusesBadImageEffects();
   void evalScoresASequence();
   void evalWithTruthIdentities();
+  void evalScoresTheFiltersPose();
   void simulateExposureIsChosen();
   void singleFrameCarriesNothingBetweenFrames();
   void sourceShortcutsAreChecked_data();
@@ -304,6 +305,29 @@ void TestCli::evalWithTruthIdentities() {
   QCOMPARE(detection.value("frames_wrong_identity_invalid_pose").toDouble(), 0.0);
   QCOMPARE(detection.value("frames_ambiguous").toDouble(), 0.0);
   QVERIFY(root.value("table1").toObject().value("5+").toObject().value("count").toInt() > 0);
+}
+
+// With a filter, eval scores the filter's pose beside the solver's: its own Table 1 and NEES
+// (key "filtered"); without one there is no such block.
+void TestCli::evalScoresTheFiltersPose() {
+  const QString json = work_.filePath("eval-kalman.json");
+  const Run run = runCli({"eval", "--input", sequence(), "--tracking", "--filter", "kalman", "--json", json});
+  QVERIFY2(run.exit_code == 0, run.err.constData());
+  QVERIFY(run.out.contains("The filter's pose"));
+  QFile file(json);
+  QVERIFY(file.open(QIODevice::ReadOnly));
+  const QJsonObject root = QJsonDocument::fromJson(file.readAll()).object();
+  const QJsonObject filtered = root.value("filtered").toObject();
+  QVERIFY(filtered.value("table1").toObject().value("3+").toObject().value("count").toInt() > 0);
+  const QJsonObject nees = filtered.value("nees").toObject().value("3+").toObject();
+  QVERIFY(nees.value("count").toInt() > 0 && nees.contains("mean") && nees.contains("band_low"));
+
+  const QString plain = work_.filePath("eval-no-filter.json");
+  const Run unfiltered = runCli({"eval", "--input", sequence(), "--tracking", "--json", plain});
+  QVERIFY2(unfiltered.exit_code == 0, unfiltered.err.constData());
+  QFile plain_file(plain);
+  QVERIFY(plain_file.open(QIODevice::ReadOnly));
+  QVERIFY(!QJsonDocument::fromJson(plain_file.readAll()).object().contains("filtered"));
 }
 
 // --single-frame solves every frame alone: the rows of frames 6-11 are the same whether the
