@@ -647,6 +647,10 @@ Result<LayoutAssignment> identifyByLayout(const std::vector<Detection>& detectio
 
   // Most of the candidates explained, or five or more LEDs at the noise level amid the clutter.
   if (!std::isfinite(best.cost) || (best.matched < most && !best.standsOutOfClutter())) return assignment;
+  // Three points fit some pose whatever they are: without a prior, three LEDs are an answer
+  // only when they explain every candidate (a blob left over says the frame holds clutter, of
+  // which these three may be part).
+  if (!prior && best.matched == 3 && m > 3) return assignment;
 
   // Another assignment costing within `margin` of the winner makes the identification
   // ambiguous; the same with the prior's cost left out, ambiguous without the prior.

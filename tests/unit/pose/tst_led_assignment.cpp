@@ -68,6 +68,7 @@ class TestLedAssignment final : public QObject {
   void partialViewsGiveDistinctLeds();
   void identifiesPartialViewsWithNoiseAndFalseDetection_data();
   void identifiesPartialViewsWithNoiseAndFalseDetection();
+  void threeLedsBesideAStrayBlobNeedAPrior();
   void hullHidesFarFin_data();
   void hullHidesFarFin();
   void rejectsBadOptions();
@@ -256,6 +257,40 @@ void TestLedAssignment::identifiesPartialViewsWithNoiseAndFalseDetection() {
     QVERIFY2(match != projected.end(), "the false detection was taken for an LED");
     QCOMPARE(uuv.leds[a.led_index].id, uuv.leds[match->led_index].id);
   }
+}
+
+// Three points fit some pose whatever they are: three LEDs and a stray blob beside them give no
+// identification on a frame of its own (the blob says the frame holds clutter, which the three
+// may be part of); the same frame with the pose tracked so far as prior is identified, and three
+// LEDs alone are.
+void TestLedAssignment::threeLedsBesideAStrayBlobNeedAPrior() {
+  const core::CameraModel camera = test::flatPortCamera();
+  const core::UuvModel uuv = fiveLedUuv();
+  const core::Pose truth = makePose(8.0, -3.0, 1.0, 5.4, -2.0, 180.0 - 3.0 + 40.0);
+  std::vector<std::size_t> seen;
+  for (std::size_t j : visibleLeds(camera, uuv, truth))
+    if (j != 1) seen.push_back(j);  // fin_top too dim
+  QCOMPARE(seen.size(), std::size_t{3});
+  std::vector<core::Detection> detections;
+  for (const auto& c : test::project(camera, uuv, truth, seen)) {
+    core::Detection d;
+    d.centroid_px = {c.pixel.x(), c.pixel.y()};
+    detections.push_back(d);
+  }
+  const auto alone = geometry::assignLedsByLayout(detections, uuv, camera, defaultOptions());
+  QVERIFY2(alone.isOk(), alone.error().c_str());
+  QCOMPARE(alone->size(), std::size_t{3});
+
+  core::Detection stray;
+  stray.centroid_px = {detections[0].centroid_px.x + 150.0, detections[0].centroid_px.y - 90.0};
+  detections.push_back(stray);
+  const auto cold = geometry::assignLedsByLayout(detections, uuv, camera, defaultOptions());
+  QVERIFY2(cold.isOk(), cold.error().c_str());
+  QVERIFY(cold->empty());
+  const auto tracked = geometry::assignLedsByLayout(detections, uuv, camera, defaultOptions(), truth);
+  QVERIFY2(tracked.isOk(), tracked.error().c_str());
+  QCOMPARE(tracked->size(), std::size_t{3});
+  for (const auto& a : tracked.value()) QVERIFY((a.pixel - Eigen::Vector2d(stray.centroid_px.x, stray.centroid_px.y)).norm() > 1.0);
 }
 
 void TestLedAssignment::hullHidesFarFin_data() {
