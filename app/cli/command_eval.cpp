@@ -295,7 +295,6 @@ int runEvalCommand(const QStringList& arguments) {
   // The filter's pose, scored the same way, when a filter runs.
   core::PoseErrorStatistics filtered_statistics;
   core::PoseConsistency filtered_consistency;
-  bool filtered = false;
   DetectionScore detection;
   long long processed = 0;
   const auto started = std::chrono::steady_clock::now();
@@ -319,7 +318,6 @@ int runEvalCommand(const QStringList& arguments) {
     consistency.add(result->frame->truth->pose, result->measurement.value_or(core::PoseSolution{}));
     detection.add(result.value(), radius_px);
     if (result->estimate) {
-      filtered = true;
       const core::PoseSolution solution = filteredSolution(result.value());
       filtered_statistics.add(result->frame->truth->pose, solution);
       filtered_consistency.add(result->frame->truth->pose, solution);
@@ -334,6 +332,7 @@ int runEvalCommand(const QStringList& arguments) {
               pipeline.mode() == core::PipelineMode::SingleFrame ? "single frame" : "tracking");
   printTable(statistics);
   printConsistency(consistency);
+  const bool filtered = filtered_statistics.frames() > 0;  // a filter ran
   if (filtered) {
     std::printf("\nThe filter's pose (the same frames; LED counts are the frame's measurement's)\n");
     printTable(filtered_statistics, false);

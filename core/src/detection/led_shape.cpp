@@ -88,16 +88,17 @@ namespace {
 struct PeakSample final {
   double centre = 0.0;
   double brightest_around = 0.0;  // of the points sampled inside the image (-infinity when none is)
-  // The median of eight points twice as far out (the level the blob sits on); the brightest
-  // around when none of them is inside the image.
+  // The median of eight points twice as far out (the level the blob sits on), when asked for;
+  // the brightest around when none of them is inside the image.
   double local_background = 0.0;
 };
 
 // The blob's centre and the brightest of eight points around it just outside the blob (half its
 // bounding box's larger side plus 2 px, or `min_reach_px`), each read as a 3 x 3 mean clipped to
-// the image; `off_column`: of the six off the blob's column only.
+// the image; `off_column`: of the six off the blob's column only. `local_background`: the eight
+// points twice as far out too (only the local rule needs them: the others skip their reads).
 std::optional<PeakSample> samplePeak(const cv::Mat& channel, const BlobMeasurement& blob, double min_reach_px,
-                                     bool off_column) {
+                                     bool off_column, bool local_background = false) {
   const bool sixteen = channel.depth() == CV_16U;
   // A 3 x 3 mean, clipped to the image; empty outside it.
   const auto mean3 = [&](double fx, double fy) -> std::optional<double> {
@@ -122,8 +123,9 @@ std::optional<PeakSample> samplePeak(const cv::Mat& channel, const BlobMeasureme
   for (int k = 0; k < 8; ++k) {
     const double angle = k * CV_PI / 4.0;
     const double dx = std::cos(angle), dy = std::sin(angle);
-    if (const auto level = mean3(blob.centroid_px.x + 2.0 * reach_px * dx, blob.centroid_px.y + 2.0 * reach_px * dy))
-      far[far_count++] = *level;
+    if (local_background)
+      if (const auto level = mean3(blob.centroid_px.x + 2.0 * reach_px * dx, blob.centroid_px.y + 2.0 * reach_px * dy))
+        far[far_count++] = *level;
     if (off_column && (k == 2 || k == 6)) continue;  // straight below and above
     const auto around = mean3(blob.centroid_px.x + reach_px * dx, blob.centroid_px.y + reach_px * dy);
     if (around) sample.brightest_around = std::max(sample.brightest_around, *around);
@@ -156,7 +158,7 @@ double centralPeakContrast(const cv::Mat& channel, const BlobMeasurement& blob, 
 
 double localPeakContrast(const cv::Mat& channel, const BlobMeasurement& blob, double background,
                          double min_reach_px) {
-  const auto sample = samplePeak(channel, blob, min_reach_px, true);
+  const auto sample = samplePeak(channel, blob, min_reach_px, true, true);
   if (!sample) return -1.0;
   if (!std::isfinite(sample->brightest_around)) return 1.0;  // nothing around inside the image
   if (!(sample->centre > sample->local_background)) return -1.0;
